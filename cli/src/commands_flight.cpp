@@ -78,6 +78,7 @@ nlohmann::json TrimJson(const TrimResult& t) {
   j["converged"] = t.trimmed();
   j["native_status"] = s.native_status;
   j["message"] = s.message;
+  j["method"] = s.method;
   j["iterations"] = s.iterations;
   j["evaluations"] = s.evaluations;
   j["residual_norm"] = JsonNumber(s.residual_norm);
@@ -119,6 +120,7 @@ void PrintTrimTable(std::ostream& out, const TrimResult& t) {
       {"solver", s.solver},
       {"status", std::string(ToString(s.status)) + " (" + s.native_status + ")"},
       {"trimmed", t.trimmed() ? "yes" : "NO"},
+      {"method", s.method},
       {"iterations", std::to_string(s.iterations)},
       {"residual max |r|", Num(s.residual_norm, 3) + " (tolerance " + Num(s.tolerance, 3) + ")"},
   };

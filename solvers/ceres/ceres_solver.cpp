@@ -87,6 +87,9 @@ class CeresSolver final : public Solver {
     r.status = FromCeresTermination(termination);
     r.native_status = termination;
     r.message = summary.message;
+    r.method = std::string("Ceres ") + ceres::MinimizerTypeToString(summary.minimizer_type) + " (" +
+               ceres::TrustRegionStrategyTypeToString(summary.trust_region_strategy_type) +
+               "), autodiff Jacobian (Jets), " + ceres::LinearSolverTypeToString(summary.linear_solver_type_used);
     r.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
     r.evaluations = summary.num_residual_evaluations + summary.num_jacobian_evaluations;
     r.last_iterate = x;

@@ -1,7 +1,9 @@
 #pragma once
 // The Ipopt adaptor: constrained nonlinear programs (bounds, equations as equality
-// constraints, an optional objective). Derivatives by Richardson-extrapolated central
-// differences of the program's functions; the Hessian by Ipopt's limited-memory quasi-Newton.
+// constraints, an optional objective). Jacobians by Richardson-extrapolated central
+// differences of the program's functions; the Lagrangian Hessian zero for a square system,
+// by second differences with an objective (limited-memory quasi-Newton beyond 60 variables);
+// the KKT systems factorized densely (dense_kkt_solver.hpp). Result.method says which.
 // Ipopt headers are included only in this directory.
 #include <memory>
 

@@ -43,6 +43,7 @@ class NewtonSolver final : public Solver {
     r.status = FromNewtonStatus(n.status);
     r.native_status = ToString(n.status);
     r.message = n.message;
+    r.method = "Newton with backtracking line search, steps truncated at the bounds; central-difference Jacobian";
     r.iterations = n.iterations;
     r.evaluations = evaluations;
     r.last_iterate = n.last_iterate;

@@ -185,6 +185,7 @@ TEST(TrimSolvers, ReportsEvidenceWithEveryResult) {
     EXPECT_GT(t.solve.evaluations, 0) << s;
     EXPECT_GT(t.solve.wall_time_s, 0.0) << s;
     EXPECT_FALSE(t.solve.native_status.empty()) << s;
+    EXPECT_FALSE(t.solve.method.empty()) << s;
     EXPECT_EQ(t.solve.tolerance, t.problem.tolerance) << s;
   }
 }

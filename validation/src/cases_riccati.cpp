@@ -297,12 +297,14 @@ std::vector<Case> RiccatiCases() {
         "by the generic Ipopt adaptor, on every CAREX and DAREX example with n <= 4 at its default "
         "parameters and R positive definite. Where Ipopt converges, its X agrees with the direct solver "
         "within 10 x condition x (sum of the two normalized residuals). Caveat: the generic adaptor uses "
-        "finite-difference Jacobians and a limited-memory Hessian from the start X = 0, and on the badly "
-        "scaled examples (parameters from 1e-6 to 1e8, where entries of X reach 1e12: CAREX 2.1 has "
-        "X(1,1) of order 2/epsilon^2) and on DAREX 1.5-1.7 it stops at its iteration limit; it says so "
-        "and returns no X. Loosening Ipopt's tolerance or scaling the equations by ||Q|| did not change "
-        "that (tried); exact second derivatives and a scaled start would be the next step. The direct "
-        "solver remains the answer.";
+        "finite-difference Jacobians and a Lagrangian Hessian by second differences (exact up to rounding "
+        "here: the program is quadratic) from the start X = 0, and on the badly scaled examples "
+        "(parameters from 1e-6 to 1e8, where entries of X reach 1e12: CAREX 2.1 has X(1,1) of order "
+        "2/epsilon^2) and on DAREX 1.5-1.7 it stalls or stops at its iteration limit; it says so and "
+        "returns no X. Loosening Ipopt's tolerance or scaling the equations by ||Q|| did not change that, "
+        "and the second-difference Hessian that replaced the limited-memory one cut the iterations on "
+        "the well-scaled examples (CAREX 1.3: 129 to 18) without rescuing the badly scaled ones (tried); "
+        "a scaled start would be the next step. The direct solver remains the answer.";
     c.tests = {"RiccatiByOptimisation.CoversTheSmallExamplesOfBothCollections",
                "RiccatiByOptimisation.WhereIpoptConvergesItAgreesWithTheDirectSolver",
                "RiccatiByOptimisation.TheWellScaledExamplesConvergeAndTheOthersSaySoWhenTheyDoNot",

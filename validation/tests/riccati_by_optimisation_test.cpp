@@ -37,8 +37,8 @@ TEST(RiccatiByOptimisation, WhereIpoptConvergesItAgreesWithTheDirectSolver) {
 }
 
 TEST(RiccatiByOptimisation, TheWellScaledExamplesConvergeAndTheOthersSaySoWhenTheyDoNot) {
-  // The route runs through the generic adaptor: finite-difference Jacobians and Ipopt's
-  // limited-memory Hessian. It reaches the maximal solution on the well-scaled examples; on
+  // The route runs through the generic adaptor: finite-difference Jacobians and a Lagrangian
+  // Hessian by second differences. It reaches the maximal solution on the well-scaled examples; on
   // the badly scaled ones (parameters 1e-6 .. 1e8) it runs out of iterations or stalls, and
   // must report that rather than an X.
   const std::vector<std::string> must_converge = {"CAREX 1.1", "CAREX 1.2", "CAREX 1.3", "DAREX 1.3"};

@@ -30,6 +30,7 @@ struct SolveResult {
   std::string solver = "none";
   std::string native_status = "solve was not called";
   std::string message;
+  std::string method;  // how: the algorithm, its derivatives and its linear algebra
   int iterations = 0;
   int evaluations = 0;  // equation/objective evaluations the adaptor made (derivatives included)
   double residual_norm = std::numeric_limits<double>::infinity();  // max |r_i| at last_iterate

@@ -1,0 +1,164 @@
+#include "dense_kkt_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <vector>
+
+#include <HSLLoader.h>
+#include <lapacke.h>
+
+namespace galata::ipopt_detail {
+namespace {
+
+// IW holds [offset of the dense factor in A, n, spare, pivots...].
+constexpr int kIwHeader = 3;
+int WorkspaceLength(int n) { return 64 * std::max(n, 1); }  // DSYTRF's blocked workspace
+
+void ClearInfo(int* info) { std::fill(info, info + 20, 0); }
+
+}  // namespace
+
+void DenseMa27Id(int* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+  cntl[0] = 0.1;  // MA27's default pivot threshold; Bunch-Kaufman chooses its own pivots
+}
+
+void DenseMa27Ad(int* n, int* nz, const int* irn, const int* icn, int*, int*, int*, int*,
+                 int* nsteps, int*, int*, double*, int* info, double* ops) {
+  ClearInfo(info);
+  if (*n < 1 || *nz < 0) {
+    info[0] = *n < 1 ? -1 : -2;  // MA27: N or NZ out of range
+    return;
+  }
+  for (int k = 0; k < *nz; ++k)
+    if (irn[k] < 1 || irn[k] > *n || icn[k] < 1 || icn[k] > *n) {
+      info[0] = 1;  // an index out of range: Ipopt treats it as fatal and says so
+      info[1] = k + 1;
+      return;
+    }
+  const long long order = *n;
+  const long long la = *nz + order * (order + 1) + WorkspaceLength(*n);
+  if (la > std::numeric_limits<int>::max()) {
+    info[0] = -4;
+    return;
+  }
+  info[4] = static_cast<int>(la);  // NRLNEC: values, the dense factor, the scaling, DSYTRF's work
+  info[5] = kIwHeader + *n;                   // NIRNEC: header and pivots
+  info[8] = static_cast<int>(order * order);  // reals held by the factor
+  info[9] = *n;
+  *nsteps = 1;
+  *ops = static_cast<double>(order * order * order) / 3.0;
+}
+
+void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw,
+                 int* liw, int*, int*, int* maxfrt, int*, int*, double*, int* info) {
+  ClearInfo(info);
+  const int order = *n;
+  const long long needed = *nz + static_cast<long long>(order) * (order + 1) + WorkspaceLength(order);
+  if (*liw < kIwHeader + order) {
+    info[0] = -3;
+    info[1] = kIwHeader + order;
+    return;
+  }
+  if (*la < needed) {
+    info[0] = -4;
+    info[1] = static_cast<int>(needed);
+    return;
+  }
+  // Assemble the lower triangle (duplicates are summed, either triangle accepted, as MA27).
+  const long long nn = static_cast<long long>(order) * order;
+  double* f = a + *nz;
+  double* scale = f + nn;
+  double* work = scale + order;
+  std::fill(f, f + nn, 0.0);
+  auto at = [&](int i, int j) -> double& { return f[i + static_cast<long long>(j) * order]; };
+  for (int k = 0; k < *nz; ++k) at(std::max(irn[k], icn[k]) - 1, std::min(irn[k], icn[k]) - 1) += a[k];
+  // Symmetric equilibration (Ruiz): the factor is of S A S with every row's largest entry near
+  // 1, which is what MUMPS's automatic scaling does for Ipopt and what keeps badly scaled KKT
+  // systems accurate. A congruence, so the inertia is A's.
+  std::fill(scale, scale + order, 1.0);
+  std::vector<double> row_max(order);
+  for (int sweep = 0; sweep < 10; ++sweep) {
+    std::fill(row_max.begin(), row_max.end(), 0.0);
+    for (int j = 0; j < order; ++j)
+      for (int i = j; i < order; ++i) {
+        const double v = std::abs(at(i, j));
+        row_max[i] = std::max(row_max[i], v);
+        row_max[j] = std::max(row_max[j], v);
+      }
+    double worst = 0.0;
+    for (int i = 0; i < order; ++i) {
+      if (!std::isfinite(row_max[i])) {
+        info[0] = -5;  // MA27: the matrix could not be factorized
+        return;
+      }
+      if (row_max[i] > 0.0) worst = std::max(worst, std::abs(1.0 - row_max[i]));
+    }
+    if (worst < 0.1) break;
+    for (int i = 0; i < order; ++i) {
+      const double r = row_max[i] > 0.0 ? 1.0 / std::sqrt(row_max[i]) : 1.0;
+      row_max[i] = r;
+      scale[i] *= r;
+    }
+    for (int j = 0; j < order; ++j)
+      for (int i = j; i < order; ++i) at(i, j) *= row_max[i] * row_max[j];
+  }
+  int* ipiv = iw + kIwHeader;
+  iw[0] = *nz;
+  iw[1] = order;
+  iw[2] = 0;
+  const lapack_int status =
+      LAPACKE_dsytrf_work(LAPACK_COL_MAJOR, 'L', order, f, order, ipiv, work, WorkspaceLength(order));
+  if (status < 0) {
+    info[0] = -5;
+    return;
+  }
+  // Inertia from D (1x1 and 2x2 blocks). As MA27 with its default CNTL(3) = 0, only an exactly
+  // zero eigenvalue of D counts as zero (LAPACK's info > 0): the matrix is then reported rank
+  // deficient and Ipopt regularises it.
+  int negative = 0, zero = 0;
+  auto classify = [&](double lambda) {
+    if (!(lambda != 0.0)) ++zero;
+    else if (lambda < 0.0) ++negative;
+  };
+  for (int k = 0; k < order;) {
+    if (ipiv[k] > 0 || k + 1 == order) {
+      classify(at(k, k));
+      k += 1;
+    } else {
+      const double d = at(k, k), b = at(k + 1, k), c = at(k + 1, k + 1);
+      const double mean = 0.5 * (d + c), radius = std::hypot(0.5 * (d - c), b);
+      classify(mean + radius);
+      classify(mean - radius);
+      k += 2;
+    }
+  }
+  info[14] = negative;
+  if (zero > 0) {
+    info[0] = 3;  // rank deficient: Ipopt regularises and factorizes again
+    info[1] = order - zero;
+  }
+  info[8] = order * order;
+  *maxfrt = 1;
+}
+
+void DenseMa27Cd(int* n, double* a, int*, int* iw, int*, double*, int*, double* rhs, int*, int*,
+                 int*, double*) {
+  // x = S (S A S)^-1 S b
+  const int order = *n;
+  const double* f = a + iw[0];
+  const double* scale = f + static_cast<long long>(order) * order;
+  for (int i = 0; i < order; ++i) rhs[i] *= scale[i];
+  LAPACKE_dsytrs_work(LAPACK_COL_MAJOR, 'L', order, 1, f, order, iw + kIwHeader, rhs, order);
+  for (int i = 0; i < order; ++i) rhs[i] *= scale[i];
+}
+
+void RegisterDenseKktSolverWithIpopt() {
+  static std::once_flag once;
+  std::call_once(once, [] { LSL_setMA27(&DenseMa27Ad, &DenseMa27Bd, &DenseMa27Cd, &DenseMa27Id); });
+}
+
+}  // namespace galata::ipopt_detail
