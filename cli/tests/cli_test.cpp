@@ -129,6 +129,7 @@ TEST(Cli, TrimJsonCarriesTheEvidenceAndTheContractKeys) {
     EXPECT_EQ(j["solver"], solver);
     EXPECT_TRUE(j["converged"].get<bool>());
     EXPECT_LE(j["residual_norm"].get<double>(), j["tolerance"].get<double>());
+    EXPECT_FALSE(j.value("method", std::string()).empty()) << solver;
   }
 }
 
