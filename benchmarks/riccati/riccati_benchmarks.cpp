@@ -5,7 +5,8 @@
 //   BM_CarexSprings/<l>       CAREX 4.3 (coupled springs, dashpots and masses, n = 2l) at n = 20, 100
 //   BM_DareRandom/<n>/<v>     a dense DARE: A with spectral radius 1.2, m = n / 10, Q = I, R = I
 //   BM_DarexShift/<n>         DAREX 4.1 (shift structure) at n = 100
-// Counters: normalized_residual (the answer's evidence), refinement_steps, and the method in
+// Counters: normalized_residual (the answer's evidence), refinement_steps, condition_estimate
+// (NaN when not estimated), and the method in
 // the label. Each solve includes the verification (residual, closed-loop eigenvalues) and the
 // condition estimate, as a user's call does.
 #include <benchmark/benchmark.h>
@@ -27,6 +28,7 @@ void Report(benchmark::State& state, const RiccatiResult& r) {
   if (!r.solved()) state.SkipWithError(r.message.c_str());
   state.counters["normalized_residual"] = r.normalized_residual;
   state.counters["refinement_steps"] = r.refinement_iterations;
+  state.counters["condition_estimate"] = r.condition_estimate;
   state.SetLabel(r.method);
 }
 

@@ -135,7 +135,10 @@ double EstimateOneNorm(Eigen::Index n, const Op& F, const Adj& Fa) {
 
 constexpr double kExtendedRcond = 1e-3;
 constexpr double kExtendedStagnation = 1e-13;
-constexpr double kExtendedCondition = 1e3;
+// Long-double residuals cost about a third of a dense n = 100 DARE solve; they are spent where
+// the double-precision answer's forward-error bound exceeds this (a condition of 1e3 at the
+// double floor of ~1e-16 is not such a case).
+constexpr double kExtendedForwardBound = 1e-12;
 
 // The floor of the residual in double precision: perturbing X by half a unit in the last
 // place of each entry, in a fixed +-1 pattern, changes the residual by Omega(D) to first
@@ -266,14 +269,15 @@ Attempt Run(Equation equation, const Coefficients& c, const Scaling& scaling,
                              : std::numeric_limits<double>::quiet_NaN();
   };
   // Whether double precision is the limit: stagnation above 1e-13, or an ill-conditioned
-  // equation whose forward error would still shrink with the residual.
+  // equation whose forward-error bound (condition x residual) is still above
+  // kExtendedForwardBound and would shrink with the residual.
   auto want_extended = [&] {
     if (precision != ResidualPrecision::kDouble ||
         options.extended_precision != ExtendedPrecision::kAuto)
       return false;
     const double kappa = condition(best);
     return best.residual.normalized > kExtendedStagnation ||
-           (std::isfinite(kappa) && kappa > kExtendedCondition);
+           (std::isfinite(kappa) && kappa * best.residual.normalized > kExtendedForwardBound);
   };
   int chord_steps = 0, newton_steps = 0;
   bool use_chord = sub.chord.available;

@@ -23,8 +23,8 @@ enum class ExtendedPrecision {
   kNever,
   // From the start when R (CARE) or R + B'XB (DARE) has rcond below 1e-3 (the double
   // evaluation then errs by about eps cond); after double-precision refinement when it
-  // stagnates above 1e-13, or when the condition estimate exceeds 1e3 (so that the forward
-  // error, about condition x residual, keeps shrinking down to the floor of X in double).
+  // stagnates above 1e-13, or when the forward-error bound, condition estimate x normalized
+  // residual, is above 1e-12 (the forward error then keeps shrinking with the residual).
   kAuto,
   kAlways,
 };
