@@ -289,13 +289,12 @@ class IpoptSolver final : public Solver {
     o.SetNumericValue("bound_relax_factor", 0.0);  // bounds are hard limits (control travel)
     o.SetStringValue("nlp_scaling_method", "user-scaling");
     // The KKT matrix of a galata program is small and dense: factorize it densely (see
-    // dense_kkt_solver.hpp), through Ipopt's MA27 interface. A native linear_solver option
-    // below overrides this.
-    const bool dense_kkt = p.num_variables() + p.num_equations() <= ipopt_detail::kDenseKktMaxOrder;
-    if (dense_kkt) {
-      ipopt_detail::RegisterDenseKktSolverWithIpopt();
+    // dense_kkt_solver.hpp), through Ipopt's MA27 interface, which in galata always means
+    // that solver (HSL's MA27 is not in Debian). Larger programs keep MUMPS; a native
+    // linear_solver option below overrides either choice.
+    ipopt_detail::RegisterDenseKktSolverWithIpopt();
+    if (p.num_variables() + p.num_equations() <= ipopt_detail::kDenseKktMaxOrder)
       o.SetStringValue("linear_solver", "ma27");
-    }
     SolveResult r;
     for (const auto& [key, value] : options.ipopt_options) {
       // Native pass-through: integer, then real, then string, as Ipopt's option types demand.
@@ -333,7 +332,7 @@ class IpoptSolver final : public Solver {
                 : differenced_hessian      ? "by central differences of the Lagrangian"
                                            : "zero (equations only)") +
                "; KKT factorization " +
-               (linear_solver == "ma27" && dense_kkt ? "dense Bunch-Kaufman LDL' (LAPACK DSYTRF), equilibrated"
+               (linear_solver == "ma27" ? "dense Bunch-Kaufman LDL' (LAPACK DSYTRF), equilibrated"
                                                      : linear_solver);
     return r;
   }
