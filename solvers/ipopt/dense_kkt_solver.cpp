@@ -75,13 +75,20 @@ void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int
   double* work = scale + order;
   std::fill(f, f + nn, 0.0);
   auto at = [&](int i, int j) -> double& { return f[i + static_cast<long long>(j) * order]; };
-  for (int k = 0; k < *nz; ++k) at(std::max(irn[k], icn[k]) - 1, std::min(irn[k], icn[k]) - 1) += a[k];
-  // Symmetric equilibration (Ruiz): the factor is of S A S with every row's largest entry near
-  // 1, which is what MUMPS's automatic scaling does for Ipopt and what keeps badly scaled KKT
-  // systems accurate. A congruence, so the inertia is A's.
+  for (int k = 0; k < *nz; ++k) {
+    if (!std::isfinite(a[k])) {
+      info[0] = -5;  // MA27: the matrix could not be factorized
+      return;
+    }
+    at(std::max(irn[k], icn[k]) - 1, std::min(irn[k], icn[k]) - 1) += a[k];
+  }
+  // Symmetric equilibration (Ruiz, with power-of-two factors so that S A S is exact): the
+  // factor is of S A S with every row's largest entry in [1/2, 4), as MUMPS's automatic
+  // scaling does for Ipopt in spirit; it keeps badly scaled KKT systems accurate. A
+  // congruence, so the inertia is A's.
   std::fill(scale, scale + order, 1.0);
-  std::vector<double> row_max(order);
-  for (int sweep = 0; sweep < 10; ++sweep) {
+  std::vector<double> row_max(order), factor(order);
+  for (int sweep = 0; sweep < 20; ++sweep) {
     std::fill(row_max.begin(), row_max.end(), 0.0);
     for (int j = 0; j < order; ++j)
       for (int i = j; i < order; ++i) {
@@ -89,22 +96,17 @@ void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int
         row_max[i] = std::max(row_max[i], v);
         row_max[j] = std::max(row_max[j], v);
       }
-    double worst = 0.0;
+    bool changed = false;
     for (int i = 0; i < order; ++i) {
-      if (!std::isfinite(row_max[i])) {
-        info[0] = -5;  // MA27: the matrix could not be factorized
-        return;
-      }
-      if (row_max[i] > 0.0) worst = std::max(worst, std::abs(1.0 - row_max[i]));
+      // row max 2^e becomes about 2^(e - 2 (e / 2)); a zero row is left alone
+      const int e = row_max[i] > 0.0 ? std::ilogb(row_max[i]) : 0;
+      factor[i] = std::ldexp(1.0, -(e / 2));
+      changed = changed || e / 2 != 0;
+      scale[i] *= factor[i];
     }
-    if (worst < 0.1) break;
-    for (int i = 0; i < order; ++i) {
-      const double r = row_max[i] > 0.0 ? 1.0 / std::sqrt(row_max[i]) : 1.0;
-      row_max[i] = r;
-      scale[i] *= r;
-    }
+    if (!changed) break;
     for (int j = 0; j < order; ++j)
-      for (int i = j; i < order; ++i) at(i, j) *= row_max[i] * row_max[j];
+      for (int i = j; i < order; ++i) at(i, j) *= factor[i] * factor[j];
   }
   int* ipiv = iw + kIwHeader;
   iw[0] = *nz;

@@ -327,13 +327,13 @@ class IpoptSolver final : public Solver {
     std::string linear_solver, hessian;
     o.GetStringValue("linear_solver", linear_solver, "");
     o.GetStringValue("hessian_approximation", hessian, "");
-    r.method = std::string("Ipopt interior point; Richardson central-difference Jacobian; Hessian ") +
-               (hessian == "limited-memory" ? "limited-memory quasi-Newton"
-                : differenced_hessian      ? "by central differences of the Lagrangian"
-                                           : "zero (equations only)") +
-               "; KKT factorization " +
-               (linear_solver == "ma27" ? "dense Bunch-Kaufman LDL' (LAPACK DSYTRF), equilibrated"
-                                                     : linear_solver);
+    const std::string hessian_method = hessian == "limited-memory" ? "limited-memory quasi-Newton"
+                                       : differenced_hessian ? "by central differences of the Lagrangian"
+                                                             : "zero (equations only)";
+    const std::string kkt_method =
+        linear_solver == "ma27" ? "dense Bunch-Kaufman LDL' (LAPACK DSYTRF), equilibrated" : linear_solver;
+    r.method = "Ipopt interior point; Richardson central-difference Jacobian; Hessian " + hessian_method +
+               "; KKT factorization " + kkt_method;
     return r;
   }
 };

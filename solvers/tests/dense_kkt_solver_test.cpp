@@ -135,7 +135,7 @@ TEST(DenseKktSolver, InertiaMatchesTheEigenvaluesOfRandomSymmetricMatrices) {
 
 TEST(DenseKktSolver, BadlyScaledKktSystemsKeepASmallComponentwiseBackwardError) {
   // 200 random KKT systems with rows and columns scaled by 1e-8 .. 1e8. Measured: worst
-  // 1.5e-14 with the equilibration, 9e-13 without it.
+  // 4.4e-15 with the equilibration, 9e-13 without it.
   std::mt19937_64 rng(11);
   std::normal_distribution<double> g;
   std::uniform_real_distribution<double> exponent(-8.0, 8.0);
