@@ -304,7 +304,9 @@ std::vector<Case> RiccatiCases() {
         "returns no X. Loosening Ipopt's tolerance or scaling the equations by ||Q|| did not change that, "
         "and the second-difference Hessian that replaced the limited-memory one cut the iterations on "
         "the well-scaled examples (CAREX 1.3: 129 to 18) without rescuing the badly scaled ones (tried); "
-        "a scaled start would be the next step. The direct solver remains the answer.";
+        "the outcome on the borderline CAREX 2.4 (epsilon = 1e-6) depends on the rounding of the KKT "
+        "factorization (it converges with Ipopt's MUMPS, 6 of 19, and stalls with the dense LDL', 5 of "
+        "19). A scaled start would be the next step. The direct solver remains the answer.";
     c.tests = {"RiccatiByOptimisation.CoversTheSmallExamplesOfBothCollections",
                "RiccatiByOptimisation.WhereIpoptConvergesItAgreesWithTheDirectSolver",
                "RiccatiByOptimisation.TheWellScaledExamplesConvergeAndTheOthersSaySoWhenTheyDoNot",
