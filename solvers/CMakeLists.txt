@@ -20,7 +20,8 @@ add_library(galata_solver_ceres ceres/ceres_solver.cpp)
 set_target_properties(galata_solver_ceres PROPERTIES EXPORT_NAME solver_ceres)
 target_link_libraries(galata_solver_ceres PUBLIC galata::solvers PRIVATE Ceres::ceres $<BUILD_INTERFACE:galata::options>)
 
-add_library(galata_solver_ipopt ipopt/ipopt_solver.cpp ipopt/dense_kkt_solver.cpp)
+add_library(galata_solver_ipopt ipopt/ipopt_solver.cpp ipopt/dense_kkt_solver.cpp
+  ipopt/lagrangian_hessian.cpp)
 set_target_properties(galata_solver_ipopt PROPERTIES EXPORT_NAME solver_ipopt)
 target_link_libraries(galata_solver_ipopt PUBLIC galata::solvers PRIVATE PkgConfig::IPOPT PkgConfig::LAPACKE $<BUILD_INTERFACE:galata::options>)
 

@@ -41,7 +41,7 @@ void DenseMa27Ad(int* n, int* nz, const int* irn, const int* icn, int*, int*, in
     }
   const long long order = *n;
   const long long la = *nz + order * (order + 1) + WorkspaceLength(*n);
-  if (la > std::numeric_limits<int>::max()) {
+  if (la > std::numeric_limits<int>::max() / 8) {  // Ipopt allocates 5 x NRLNEC as an int
     info[0] = -4;
     return;
   }

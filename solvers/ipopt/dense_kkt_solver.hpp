@@ -5,8 +5,9 @@
 // dense factorization is both the natural method and far cheaper than MUMPS, whose every call
 // costs a fixed ~0.1 ms of bookkeeping (MUMPS 5.5 recomputes the size of its save structure
 // on each call). Ipopt needs the inertia of the KKT matrix; it is read off the block-diagonal
-// D (Sylvester's law), with pivots below n * eps * max|a_ij| counted as zero and the matrix
-// reported rank deficient (MA27's IFLAG = 3), which makes Ipopt regularise it.
+// D (Sylvester's law). As MA27 with its default CNTL(3) = 0, only an exactly zero pivot counts
+// as a zero eigenvalue; the matrix is then reported rank deficient (IFLAG = 3), which makes
+// Ipopt regularise it. MA27's pivot threshold CNTL(1) has no counterpart and is ignored.
 //
 // The four functions have exactly MA27's argument lists (Ipopt's HSLLoader.h typedefs) and
 // keep no state: the factor lives in A, the pivots in IW, as MA27's do.

@@ -9,6 +9,7 @@
 #include <IpTNLP.hpp>
 
 #include "dense_kkt_solver.hpp"
+#include "lagrangian_hessian.hpp"
 #include "galata/core/jacobian.hpp"
 
 namespace galata {
@@ -150,11 +151,10 @@ class ProgramNlp final : public Ipopt::TNLP {
       return true;
     }, n);
   }
-  // The Lagrangian Hessian, lower triangle, by second-order central differences of
-  // L(x) = sigma f(x) + y'c(x) (exact for the quadratic programs galata builds, up to
-  // rounding; O(h^2) otherwise). Without `hessian_` (programs with no objective, see Run) there
-  // is no structure and nothing to compute.
-  bool eval_h(Index n, const Number* x, bool, Number sigma, Index m, const Number* y, bool, Index,
+  // The Lagrangian Hessian's lower triangle by differences (lagrangian_hessian.hpp). Without
+  // `hessian_` (a program with no objective, or Ipopt's quasi-Newton chosen) there is no
+  // structure and nothing to compute.
+  bool eval_h(Index n, const Number* x, bool, Number sigma, Index, const Number* y, bool, Index,
               Index* rows, Index* cols, Number* values) override {
     if (!hessian_) return true;
     if (values == nullptr) {
@@ -165,45 +165,7 @@ class ProgramNlp final : public Ipopt::TNLP {
         }
       return true;
     }
-    return Guard([&] {
-      Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(x, n);
-      Eigen::VectorXd c(m);
-      const Eigen::Map<const Eigen::VectorXd> yc(y, m);
-      auto lagrangian = [&](double& out) {
-        double f = 0.0;
-        if (p_.objective && !p_.objective->Evaluate(z.data(), &f)) return false;
-        if (m > 0 && !p_.equations->Evaluate(z.data(), c.data())) return false;
-        evaluations_ += 1;
-        out = sigma * f + (m > 0 ? yc.dot(c) : 0.0);
-        return std::isfinite(out);
-      };
-      // h ~ eps^(1/4) balances truncation O(h^2) against rounding O(eps / h^2).
-      Eigen::VectorXd h(n);
-      for (Index i = 0; i < n; ++i) h(i) = 1.2e-4 * std::max(std::abs(x[i]), p_.variables[i].scale);
-      double l0 = 0.0;
-      if (!lagrangian(l0)) return false;
-      auto shifted = [&](Index i, double si, Index j, double sj, double& out) {
-        z(i) += si * h(i);
-        z(j) += sj * h(j);
-        const bool ok = lagrangian(out);
-        z = Eigen::Map<const Eigen::VectorXd>(x, n);
-        return ok;
-      };
-      for (Index i = 0, k = 0; i < n; ++i)
-        for (Index j = 0; j <= i; ++j, ++k) {
-          double pp, pm, mp, mm;
-          if (i == j) {
-            if (!shifted(i, 1.0, i, 0.0, pp) || !shifted(i, -1.0, i, 0.0, mm)) return false;
-            values[k] = (pp - 2.0 * l0 + mm) / (h(i) * h(i));
-          } else {
-            if (!shifted(i, 1.0, j, 1.0, pp) || !shifted(i, 1.0, j, -1.0, pm) ||
-                !shifted(i, -1.0, j, 1.0, mp) || !shifted(i, -1.0, j, -1.0, mm))
-              return false;
-            values[k] = (pp - pm - mp + mm) / (4.0 * h(i) * h(j));
-          }
-        }
-      return true;
-    }, n);
+    return Guard([&] { return ipopt_detail::DifferencedLagrangianHessian(p_, x, sigma, y, values, evaluations_); }, n);
   }
   bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
                               bool& use_g_scaling, Index, Number*) override {
@@ -266,14 +228,6 @@ class IpoptSolver final : public Solver {
     return {};
   }
   SolveResult Run(const Program& p, const SolverOptions& options) const override {
-    // Without an objective the program is a square system of equations (Unsupported refuses
-    // the rest) whose multipliers vanish at a solution with a non-singular Jacobian: there the
-    // Lagrangian Hessian sum_j y_j d2c_j is zero, and taking it as zero makes each step a
-    // Newton step on the equations (plus the barrier terms Ipopt adds for the bounds). With an
-    // objective the Hessian matters: by differences up to kMaxDifferencedHessian variables
-    // (2 n^2 evaluations each), Ipopt's limited-memory quasi-Newton beyond.
-    const bool differenced_hessian = p.objective && p.num_variables() <= kMaxDifferencedHessian;
-    Ipopt::SmartPtr<ProgramNlp> nlp = new ProgramNlp(p, differenced_hessian);
     // Creating an IpoptApplication registers every option Ipopt has and costs milliseconds;
     // one per thread is reused, with every option this adaptor relies on set on each call.
     thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -281,7 +235,14 @@ class IpoptSolver final : public Solver {
     auto& o = *app->Options();
     o.SetIntegerValue("print_level", 0);
     o.SetStringValue("sb", "yes");
-    o.SetStringValue("hessian_approximation", !p.objective || differenced_hessian ? "exact" : "limited-memory");
+    // Without an objective the program is a square system of equations (Unsupported refuses
+    // the rest) whose multipliers vanish at a solution with a non-singular Jacobian: there the
+    // Lagrangian Hessian sum_j y_j d2c_j is zero, and taking it as zero makes each step a
+    // Newton step on the equations (plus the barrier terms Ipopt adds for the bounds). With an
+    // objective the Hessian matters: by differences up to kMaxDifferencedHessian variables
+    // (2 n^2 evaluations each), Ipopt's limited-memory quasi-Newton beyond.
+    o.SetStringValue("hessian_approximation",
+                     !p.objective || p.num_variables() <= kMaxDifferencedHessian ? "exact" : "limited-memory");
     o.SetIntegerValue("max_iter", options.max_iterations);
     o.SetNumericValue("max_cpu_time", options.max_wall_time_s);
     o.SetNumericValue("tol", 1e-10);
@@ -314,6 +275,11 @@ class IpoptSolver final : public Solver {
         return r;
       }
     }
+    // Decided after the pass-through, so that a native hessian_approximation is honoured.
+    std::string hessian;
+    o.GetStringValue("hessian_approximation", hessian, "");
+    const bool differenced_hessian = p.objective && hessian == "exact";
+    Ipopt::SmartPtr<ProgramNlp> nlp = new ProgramNlp(p, differenced_hessian);
     // An empty file name: never read an ipopt.opt from the working directory behind the
     // caller's back (results must not depend on where galata runs).
     Ipopt::ApplicationReturnStatus status = app->Initialize("");
@@ -324,9 +290,8 @@ class IpoptSolver final : public Solver {
     r.evaluations = nlp->evaluations();
     r.last_iterate = nlp->x_final();
     r.message = nlp->callback_error().empty() ? r.native_status : "callback failed: " + nlp->callback_error();
-    std::string linear_solver, hessian;
+    std::string linear_solver;
     o.GetStringValue("linear_solver", linear_solver, "");
-    o.GetStringValue("hessian_approximation", hessian, "");
     const std::string hessian_method = hessian == "limited-memory" ? "limited-memory quasi-Newton"
                                        : differenced_hessian ? "by central differences of the Lagrangian"
                                                              : "zero (equations only)";

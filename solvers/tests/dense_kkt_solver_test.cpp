@@ -116,6 +116,7 @@ TEST(DenseKktSolver, SolvesAKktSystemGivenAsTripletsAndReportsItsInertia) {
 TEST(DenseKktSolver, InertiaMatchesTheEigenvaluesOfRandomSymmetricMatrices) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g;
+  int two_by_two_pivots = 0;
   for (int trial = 0; trial < 50; ++trial) {
     const int n = 2 + trial % 15;
     Eigen::MatrixXd M(n, n);
@@ -126,11 +127,13 @@ TEST(DenseKktSolver, InertiaMatchesTheEigenvaluesOfRandomSymmetricMatrices) {
     Factorization f(ToTriplets(M));
     ASSERT_EQ(f.info_bd[0], 0) << "trial " << trial;
     EXPECT_EQ(f.info_bd[14], (lambda.array() < 0.0).count()) << "trial " << trial;
+    for (int k = 0; k < n; ++k) two_by_two_pivots += f.iw[3 + k] < 0;  // IW = [header(3), pivots]
     const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
     const double cond = lambda.cwiseAbs().maxCoeff() / lambda.cwiseAbs().minCoeff();
     EXPECT_LT(BackwardError(M, f.Solve(b), b), 1e3 * std::numeric_limits<double>::epsilon())
         << "trial " << trial << ", condition " << cond;
   }
+  EXPECT_GT(two_by_two_pivots, 0);  // the 2x2 branch of the inertia count was exercised
 }
 
 TEST(DenseKktSolver, BadlyScaledKktSystemsKeepASmallComponentwiseBackwardError) {
@@ -156,6 +159,30 @@ TEST(DenseKktSolver, BadlyScaledKktSystemsKeepASmallComponentwiseBackwardError) 
       EXPECT_LT(std::abs(r(i)), 5e-14 * (K.row(i).cwiseAbs().dot(x.cwiseAbs()) + std::abs(b(i))))
           << "trial " << trial << ", row " << i;
   }
+}
+
+TEST(DenseKktSolver, FactorizingAgainWithoutNewValuesGivesTheSameSolution) {
+  // Ipopt may call MA27BD again on the same A (after raising the pivot tolerance): the values
+  // in A[0, NZ) must survive the factorization.
+  Eigen::MatrixXd H(2, 2), J(1, 2);
+  H << 2, 1, 1, 3;
+  J << 1, -1;
+  const Eigen::MatrixXd K = Kkt(H, J);
+  const Triplets t = ToTriplets(K);
+  Factorization f(t);
+  ASSERT_EQ(f.info_bd[0], 0);
+  const Eigen::VectorXd b = (Eigen::VectorXd(3) << 1, 2, 3).finished();
+  const Eigen::VectorXd first = f.Solve(b);
+  int n = f.n, nz = static_cast<int>(t.values.size()), la = static_cast<int>(f.a.size()),
+      liw = static_cast<int>(f.iw.size()), nsteps = 1, maxfrt = 0, icntl[30], info[20];
+  double cntl[5];
+  DenseMa27Id(icntl, cntl);
+  std::vector<int> ikeep(3 * n), iw1(2 * n);
+  DenseMa27Bd(&n, &nz, t.rows.data(), t.cols.data(), f.a.data(), &la, f.iw.data(), &liw, ikeep.data(), &nsteps,
+              &maxfrt, iw1.data(), icntl, cntl, info);
+  ASSERT_EQ(info[0], 0);
+  EXPECT_EQ(f.Solve(b), first);
+  EXPECT_LT(BackwardError(K, first, b), 4 * std::numeric_limits<double>::epsilon());
 }
 
 TEST(DenseKktSolver, AnExactlySingularMatrixIsReportedRankDeficientAsMa27Does) {
@@ -185,6 +212,12 @@ TEST(DenseKktSolver, WorkspaceAndIndexErrorsUseMa27sCodes) {
               &maxfrt, iw1.data(), icntl, cntl, info);
   EXPECT_EQ(info[0], -4);  // LA too small, the size needed in INFO(2)
   EXPECT_EQ(info[1], needed);
+
+  int liw_small = 3 + n - 1;
+  DenseMa27Bd(&n, &nz, t.rows.data(), t.cols.data(), a.data(), &la, iw.data(), &liw_small, ikeep.data(), &nsteps,
+              &maxfrt, iw1.data(), icntl, cntl, info);
+  EXPECT_EQ(info[0], -3);  // LIW too small
+  EXPECT_EQ(info[1], 3 + n);
 
   t.rows[1] = 4;  // out of range
   DenseMa27Ad(&n, &nz, t.rows.data(), t.cols.data(), iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag,
