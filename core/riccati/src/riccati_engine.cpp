@@ -133,6 +133,10 @@ double EstimateOneNorm(Eigen::Index n, const Op& F, const Adj& Fa) {
   return std::max(estimate, F(unit).cwiseAbs().sum());
 }
 
+// LAPACK's DHSEQR hands matrices below this order to its double-shift QR, DLAHQR (the NMIN
+// crossover of IPARMQ); QZ is faster than that on this machine class.
+constexpr Eigen::Index kSmallSchurOrder = 75;
+
 constexpr double kExtendedRcond = 1e-3;
 constexpr double kExtendedStagnation = 1e-13;
 // Long-double residuals cost about a third of a dense n = 100 DARE solve; they are spent where
@@ -492,14 +496,19 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
                                 ": RiccatiMethod::kCayleySchur is for the DARE; use "
                                 "kHamiltonianSchur, kExtendedPencil or kAuto");
   const bool automatic = method == RiccatiMethod::kAuto;
-  // The Schur routes cost about a third of the pencil QZ; their answers are verified like
-  // any other, and a failed one is replaced by the pencil QZ below.
+  // The Schur routes are faster than the pencil QZ where LAPACK's Schur form runs its
+  // multishift QR (order 2n >= kSmallSchurOrder); their answers are verified like any other,
+  // and a failed one is replaced by the pencil QZ below. Below that order the DARE's reversed
+  // pencil QZ, which needs no reordering, is faster (measured: 0.7x the Cayley route's time
+  // at n = 20..35, the same at 40..60); the CARE's Hamiltonian Schur form stays, its QZ route
+  // having to reorder as much.
   if (automatic) {
     if (care)
       method = (!c.has_e && r_rcond >= options.pencil_rcond_threshold) ? RiccatiMethod::kHamiltonianSchur
                                                                        : RiccatiMethod::kExtendedPencil;
     else
-      method = !c.has_e ? RiccatiMethod::kCayleySchur : RiccatiMethod::kExtendedPencil;
+      method = (!c.has_e && 2 * n >= kSmallSchurOrder) ? RiccatiMethod::kCayleySchur
+                                                      : RiccatiMethod::kExtendedPencil;
   }
 
   const Scaling scaling = options.scale ? ComputeScaling(c) : IdentityScaling(n, c.B.cols());

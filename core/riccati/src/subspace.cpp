@@ -93,6 +93,29 @@ Eigen::MatrixXd ChordFactor::SolveAdjoint(const Eigen::MatrixXd& C) const {
 
 namespace {
 
+// S^-1 T for S upper quasi-triangular (1x1 and 2x2 diagonal blocks, as in a real generalized
+// Schur form) and T upper triangular, by block back substitution. The result is block upper
+// triangular with the blocks of S; entries below them are never computed and stay exactly 0.
+Eigen::MatrixXd QuasiTriangularLeftSolve(const Eigen::MatrixXd& S, const Eigen::MatrixXd& T) {
+  const Eigen::Index n = S.rows();
+  const std::vector<int> starts = DiagonalBlockStarts(S);
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
+  for (auto it = starts.rbegin(); it != starts.rend(); ++it) {
+    const Eigen::Index i = *it, size = (i + 1 < n && S(i + 1, i) != 0.0) ? 2 : 1;
+    const Eigen::Index after = i + size, cols = n - i;
+    Eigen::MatrixXd rhs = T.block(i, i, size, cols);
+    if (after < n)
+      rhs.noalias() -= S.block(i, after, size, n - after) * out.block(after, i, n - after, cols);
+    if (size == 1) {
+      out.block(i, i, 1, cols) = rhs / S(i, i);
+    } else {
+      const Eigen::Matrix2d block = S.block<2, 2>(i, i);
+      out.block(i, i, 2, cols) = block.partialPivLu().solve(rhs);
+    }
+  }
+  return out;
+}
+
 // Shared by both routes once the ordered basis is known: X = U2 (E U1)^-1.
 void FinishSubspace(const Coefficients& c, const Eigen::MatrixXd& basis, double singular_rcond,
                     SubspaceResult& out) {
@@ -286,7 +309,14 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
     return out;
   }
 
-  GeneralizedSchur qz = ComputeGeneralizedSchur(Lc, Mc, false, true);
+  // The DARE's pencil is factorized reversed, M - mu L with mu = 1/z: QZ deflates the
+  // eigenvalues of smallest magnitude last, so for L - zM the stable half comes out at the
+  // bottom and DTGSEN must move all of it past the other (n^2 swaps, as long as the QZ
+  // itself at n = 100), while for M - mu L it comes out on top already. An eigenvalue z = 0
+  // (A singular) is mu = infinity there, beta = 0: stable, and handled below.
+  const bool reversed = discrete;
+  GeneralizedSchur qz = reversed ? ComputeGeneralizedSchur(Mc, Lc, false, true)
+                                 : ComputeGeneralizedSchur(Lc, Mc, false, true);
   if (qz.info != 0) {
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = "the QZ algorithm (DGGES) did not converge, info " + std::to_string(qz.info);
@@ -295,6 +325,16 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   const double norm_l = Lc.norm(), norm_m = Mc.norm();
   const double scale = norm_m > 0.0 ? norm_l / norm_m : norm_l;
   const int size = static_cast<int>(2 * n);
+  // The eigenvalue z of L - zM at position i of the generalized Schur form.
+  auto eigenvalue = [&](int i, bool& finite) {
+    const std::complex<double> alpha(qz.alphar(i), qz.alphai(i));
+    if (!reversed) {
+      finite = qz.beta(i) != 0.0;
+      return finite ? alpha / qz.beta(i) : std::complex<double>(0.0, 0.0);
+    }
+    finite = alpha != 0.0;
+    return finite ? qz.beta(i) / alpha : std::complex<double>(0.0, 0.0);
+  };
   Split split;
   split.stable.assign(size, 0);
   std::vector<int> candidates(size, 0);
@@ -302,10 +342,9 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   std::vector<bool> finite(size);
   bool any_candidate = false;
   for (int i = 0; i < size; ++i) {
-    finite[i] = qz.beta(i) != 0.0;
-    lambda[i] = finite[i] ? std::complex<double>(qz.alphar(i) / qz.beta(i),
-                                                 qz.alphai(i) / qz.beta(i))
-                          : std::complex<double>(0.0, 0.0);
+    bool f = false;
+    lambda[i] = eigenvalue(i, f);
+    finite[i] = f;
   }
   for (int i = 0; i < size; ++i) {
     // Classify a complex pair by its first member so that both halves agree.
@@ -320,6 +359,7 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
     }
   }
   if (any_candidate) {
+    // The chordal condition of (alpha, beta) is the same for the pencil and its reverse.
     const std::vector<double> s = EigenvalueConditions(qz, candidates);
     for (int i = 0; i < size; ++i) {
       if (!candidates[i]) continue;
@@ -350,22 +390,26 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
     return out;
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    const bool ok = qz.beta(i) != 0.0 &&
-                    Classify({qz.alphar(i) / qz.beta(i), qz.alphai(i) / qz.beta(i)}, true,
-                             discrete)
-                        .stable;
-    if (!ok) {
+    bool f = false;
+    const std::complex<double> z = eigenvalue(static_cast<int>(i), f);
+    if (!f || !Classify(z, true, discrete).stable) {
       out.status = RiccatiStatus::kNumericalFailure;
       out.message = "the reordered generalized Schur form lost the stable/unstable split";
       return out;
     }
   }
-  // Lambda = T11^-1 S11: T11 is upper triangular with the nonzero betas of the stable
-  // eigenvalues on its diagonal, and back substitution keeps the exact zeros of S11 below
-  // its 2x2 blocks, so Lambda has the quasi-triangular structure of S11.
   out.chord.discrete = discrete;
-  out.chord.Lambda = qz.T.topLeftCorner(n, n).triangularView<Eigen::Upper>().solve(
-      qz.S.topLeftCorner(n, n));
+  if (!reversed) {
+    // Lambda = T11^-1 S11: T11 is upper triangular with the nonzero betas of the stable
+    // eigenvalues on its diagonal, and back substitution keeps the exact zeros of S11 below
+    // its 2x2 blocks, so Lambda has the quasi-triangular structure of S11.
+    out.chord.Lambda = qz.T.topLeftCorner(n, n).triangularView<Eigen::Upper>().solve(
+        qz.S.topLeftCorner(n, n));
+  } else {
+    // M Z1 = Q1 S11 and L Z1 = Q1 T11, so L Z1 = M Z1 Lambda with Lambda = S11^-1 T11.
+    out.chord.Lambda = QuasiTriangularLeftSolve(qz.S.topLeftCorner(n, n),
+                                                qz.T.topLeftCorner(n, n));
+  }
   FinishSubspace(c, qz.Z.leftCols(n), singular_rcond, out);
   return out;
 }

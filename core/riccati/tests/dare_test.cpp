@@ -1,6 +1,8 @@
 #include "galata/riccati/dare.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <stdexcept>
 
@@ -78,6 +80,19 @@ TEST_P(DareRoutes, CrossTermEqualsTheEquivalentProblemWithoutIt) {
   EXPECT_TRUE(MatrixNear(*with_s.solution, *without.solution, 0.0, 1e-13));
 }
 
+TEST_P(DareRoutes, ZeroStateMatrixGivesXEqualToQ) {
+  // With A = 0 the equation reads X = Q: K = 0 and every closed-loop pole is at z = 0. The
+  // reversed pencil QZ sees those stable eigenvalues as mu = 1/z = infinity (beta = 0).
+  const MatrixXd A = MatrixXd::Zero(3, 3);
+  const MatrixXd B = (MatrixXd(3, 2) << 1.0, 0.0, 0.5, 2.0, 0.0, 1.0).finished();
+  const MatrixXd Q = (MatrixXd(3, 3) << 2.0, 0.3, 0.0, 0.3, 1.0, 0.1, 0.0, 0.1, 4.0).finished();
+  const RiccatiResult r = SolveDare(A, B, Q, MatrixXd::Identity(2, 2), With(GetParam()));
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_TRUE(MatrixNear(*r.solution, Q, 0.0, 1e-15));
+  EXPECT_TRUE(MatrixNear(*r.gain, MatrixXd::Zero(2, 3), 1e-15, 0.0));
+  EXPECT_LT(r.closed_loop_eigenvalues.cwiseAbs().maxCoeff(), 1e-15);
+}
+
 INSTANTIATE_TEST_SUITE_P(Routes, DareRoutes,
                          ::testing::Values(RiccatiMethod::kAuto, RiccatiMethod::kCayleySchur,
                                            RiccatiMethod::kExtendedPencil),
@@ -88,6 +103,30 @@ INSTANTIATE_TEST_SUITE_P(Routes, DareRoutes,
                              default: return std::string("Auto");
                            }
                          });
+
+// A dense DARE (uniform entries from std::mt19937, whose sequence the standard fixes; A
+// scaled to spectral radius 1.2): below the Schur crossover (2n < 75) the automatic route is
+// the reversed pencil QZ, at and above it the Cayley-transformed Schur form; both verified to
+// the same accuracy.
+TEST(Dare, AutomaticRouteFollowsTheSchurCrossover) {
+  for (const int n : {10, 37, 38, 45}) {
+    const int m = std::max(2, n / 10);
+    std::mt19937 gen(20261216);
+    auto uniform = [&] { return static_cast<double>(gen()) / 4294967296.0 - 0.5; };
+    MatrixXd A(n, n), B(n, m);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) A(i, j) = uniform();
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < n; ++i) B(i, j) = uniform();
+    A *= 1.2 / testing::SpectralRadius(A);
+    const RiccatiResult r = SolveDare(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
+    ASSERT_TRUE(r.solved()) << "n = " << n << ": " << r.message;
+    EXPECT_FALSE(r.fallback_used) << "n = " << n << ": " << r.method;
+    EXPECT_EQ(r.method_used, 2 * n < 75 ? RiccatiMethod::kExtendedPencil : RiccatiMethod::kCayleySchur)
+        << "n = " << n;
+    EXPECT_LT(r.normalized_residual, 1e-14) << "n = " << n;
+  }
+}
 
 TEST(Dare, SingularRIsAcceptedWhenRPlusBXBIsNot) {
   // Van Dooren's example (DAREX 1.1): R = 0, X = I, R + B'XB = 1.
