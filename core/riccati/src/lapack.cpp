@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include <Eigen/Eigenvalues>
 #include <lapacke.h>
 
 namespace galata::riccati::detail {
@@ -112,7 +113,77 @@ lapack_int SelectedColumns(const Aligned<lapack_logical>& sel, const Eigen::Vect
 
 }  // namespace
 
+namespace {
+
+// Below order 75 DHSEQR runs its double-shift QR, DLAHQR (IPARMQ's NMIN); in the LAPACK
+// Debian ships, that routine takes 1.5-2x the time of Eigen's double-shift QR on the same
+// matrix (measured at orders 20..75, Hamiltonian and random matrices), so those Schur forms
+// come from Eigen, standardized as LAPACK's own. Below order 16 the time is immaterial either
+// way and DGEES stays: its balancing permutation and DLAHQR's deflation test (Ahues &
+// Tisseur), which Eigen lacks, keep graded examples accurate (CAREX 2.4 at epsilon = 1e-6:
+// error 4e-14 against the exact X, 9e-11 through Eigen's QR).
+constexpr Eigen::Index kEigenSchurMinOrder = 16;
+constexpr Eigen::Index kSmallSchurOrder = 75;
+
+// Eigen's real Schur form brought to LAPACK's canonical form, which DTRSEN, DTRSNA and DTREVC
+// require: each 2x2 diagonal block with equal diagonal entries and off-diagonal entries of
+// opposite sign, a block with real eigenvalues split. DHSEQR on the 2x2 block alone does
+// exactly that (DLAHQR ends every 2x2 block with DLANV2) and returns the rotation Z, applied
+// here to the rest of T and to U.
+RealSchur SmallRealSchur(const Eigen::MatrixXd& A, bool want_vectors) {
+  RealSchur f;
+  const Eigen::Index n = A.rows();
+  Eigen::RealSchur<Eigen::MatrixXd> schur(A, want_vectors);
+  if (schur.info() != Eigen::Success) {
+    f.info = 1;
+    return f;
+  }
+  f.info = 0;
+  f.T = schur.matrixT();
+  if (want_vectors) f.U = schur.matrixU();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) f.T(i, j) = 0.0;
+  f.wr.resize(n);
+  f.wi.resize(n);
+  for (Eigen::Index i = 0; i < n;) {
+    if (i + 1 == n || f.T(i + 1, i) == 0.0) {
+      f.wr(i) = f.T(i, i);
+      f.wi(i) = 0.0;
+      ++i;
+      continue;
+    }
+    Doubles h(4), z(4), wr(2), wi(2), work(8);
+    h[0] = f.T(i, i);
+    h[1] = f.T(i + 1, i);
+    h[2] = f.T(i, i + 1);
+    h[3] = f.T(i + 1, i + 1);
+    if (LAPACKE_dhseqr_work(LAPACK_COL_MAJOR, 'S', 'I', 2, 1, 2, h.get(), 2, wr.get(), wi.get(),
+                            z.get(), 2, work.get(), 8) != 0) {
+      f.info = 1;
+      return f;
+    }
+    const Eigen::Matrix2d Z = Eigen::Map<const Eigen::Matrix2d>(z.get());
+    f.T(i, i) = h[0];
+    f.T(i + 1, i) = h[1];
+    f.T(i, i + 1) = h[2];
+    f.T(i + 1, i + 1) = h[3];
+    if (i + 2 < n) f.T.block(i, i + 2, 2, n - i - 2) = (Z.transpose() * f.T.block(i, i + 2, 2, n - i - 2)).eval();
+    if (i > 0) f.T.block(0, i, i, 2) = (f.T.block(0, i, i, 2) * Z).eval();
+    if (want_vectors) f.U.middleCols(i, 2) = (f.U.middleCols(i, 2) * Z).eval();
+    f.wr(i) = wr[0];
+    f.wi(i) = wi[0];
+    f.wr(i + 1) = wr[1];
+    f.wi(i + 1) = wi[1];
+    i += 2;
+  }
+  return f;
+}
+
+}  // namespace
+
 RealSchur ComputeRealSchur(const Eigen::MatrixXd& A, bool want_vectors) {
+  if (A.rows() >= kEigenSchurMinOrder && A.rows() < kSmallSchurOrder && A.allFinite())
+    return SmallRealSchur(A, want_vectors);
   RealSchur f;
   const lapack_int n = Int(A.rows()), ld = std::max(1, n);
   const std::size_t un = static_cast<std::size_t>(n);
