@@ -116,11 +116,13 @@ bool NewtonStep(Equation equation, const Coefficients& s, const Eigen::MatrixXd&
 
 // Hager-Higham estimate of the 1-norm of the linear operator F (with adjoint Fa) on n x n
 // matrices (Higham, ACM TOMS 14, 1988; LAPACK DLACN2), cut to three applications: F of the
-// uniform matrix, Fa of its sign pattern, and F of the unit matrix that promises most.
-template <typename Op, typename Adj>
-double EstimateOneNorm(Eigen::Index n, const Op& F, const Adj& Fa) {
+// uniform matrix, Fa of its sign pattern, and F of the unit matrix that promises most. Both
+// inputs of F are rank one, so F is given as F_outer(u, v) = F(u v').
+template <typename Outer, typename Adj>
+double EstimateOneNorm(Eigen::Index n, const Outer& F_outer, const Adj& Fa) {
   const double N = static_cast<double>(n * n);
-  const Eigen::MatrixXd y = F(Eigen::MatrixXd::Constant(n, n, 1.0 / N));
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+  const Eigen::MatrixXd y = F_outer(ones, ones / N);
   double estimate = y.cwiseAbs().sum();
   if (n == 1) return estimate;
   const Eigen::MatrixXd xi = y.unaryExpr([](double v) { return v >= 0.0 ? 1.0 : -1.0; });
@@ -128,14 +130,15 @@ double EstimateOneNorm(Eigen::Index n, const Op& F, const Adj& Fa) {
   Eigen::Index r = 0, col = 0;
   const double zmax = z.cwiseAbs().maxCoeff(&r, &col);
   if (zmax <= z.sum() / N) return estimate;  // no unit matrix can do better (DLACN2's test)
-  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n, n);
-  unit(r, col) = 1.0;
-  return std::max(estimate, F(unit).cwiseAbs().sum());
+  return std::max(estimate, F_outer(Eigen::VectorXd::Unit(n, r), Eigen::VectorXd::Unit(n, col))
+                               .cwiseAbs()
+                               .sum());
 }
 
-// LAPACK's DHSEQR hands matrices below this order to its double-shift QR, DLAHQR (the NMIN
-// crossover of IPARMQ); QZ is faster than that on this machine class.
-constexpr Eigen::Index kSmallSchurOrder = 75;
+// Below this many states the DARE's reversed pencil QZ, which needs no reordering, is faster
+// than the Cayley route's Schur form plus reordering (measured on dense problems: 0.9x its
+// time at n = 20..50, 1.05x at n = 60).
+constexpr Eigen::Index kDareCayleyMinStates = 55;
 
 constexpr double kExtendedRcond = 1e-3;
 constexpr double kExtendedStagnation = 1e-13;
@@ -260,13 +263,15 @@ Attempt Run(Equation equation, const Coefficients& c, const Scaling& scaling,
   double inverse_norm = std::numeric_limits<double>::quiet_NaN();
   if (options.estimate_condition && sub.chord.available) {
     // In the caller's coordinates Omega^-1(C) = D^-1 Omega~^-1(D C D) D^-1.
-    auto F = [&](const Eigen::MatrixXd& C) {
-      return scaling.FromScaledCongruence(sub.chord.Solve(scaling.ToScaledCongruence(C)));
+    // D (u v') D = (D u)(D v)'.
+    auto F_outer = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+      return scaling.FromScaledCongruence(
+          sub.chord.SolveOuter(scaling.d.cwiseProduct(u), scaling.d.cwiseProduct(v)));
     };
     auto Fa = [&](const Eigen::MatrixXd& W) {
       return scaling.ToScaledCongruence(sub.chord.SolveAdjoint(scaling.FromScaledCongruence(W)));
     };
-    inverse_norm = EstimateOneNorm(n, F, Fa);
+    inverse_norm = EstimateOneNorm(n, F_outer, Fa);
   }
   auto condition = [&](const Iterate& it) {
     return it.X.norm() > 0.0 ? it.residual.terms_norm * inverse_norm / it.X.norm()
@@ -496,18 +501,16 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
                                 ": RiccatiMethod::kCayleySchur is for the DARE; use "
                                 "kHamiltonianSchur, kExtendedPencil or kAuto");
   const bool automatic = method == RiccatiMethod::kAuto;
-  // The Schur routes are faster than the pencil QZ where LAPACK's Schur form runs its
-  // multishift QR (order 2n >= kSmallSchurOrder); their answers are verified like any other,
-  // and a failed one is replaced by the pencil QZ below. Below that order the DARE's reversed
-  // pencil QZ, which needs no reordering, is faster (measured: 0.7x the Cayley route's time
-  // at n = 20..35, the same at 40..60); the CARE's Hamiltonian Schur form stays, its QZ route
-  // having to reorder as much.
+  // The Schur routes are the faster ones, except for the DARE below kDareCayleyMinStates
+  // states, where the reversed pencil QZ is; their answers are verified like any other, and
+  // a failed one is replaced by the pencil QZ below. (The CARE's QZ route would have to
+  // reorder as much as its Hamiltonian Schur form, and is slower at every size.)
   if (automatic) {
     if (care)
       method = (!c.has_e && r_rcond >= options.pencil_rcond_threshold) ? RiccatiMethod::kHamiltonianSchur
                                                                        : RiccatiMethod::kExtendedPencil;
     else
-      method = (!c.has_e && 2 * n >= kSmallSchurOrder) ? RiccatiMethod::kCayleySchur
+      method = (!c.has_e && n >= kDareCayleyMinStates) ? RiccatiMethod::kCayleySchur
                                                       : RiccatiMethod::kExtendedPencil;
   }
 

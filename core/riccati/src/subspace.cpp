@@ -4,6 +4,7 @@
 #include <complex>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -65,6 +66,22 @@ Eigen::MatrixXd ChordFactor::Solve(const Eigen::MatrixXd& C) const {
     const Eigen::MatrixXd IT = Eigen::MatrixXd::Identity(Lambda.rows(), Lambda.cols()) - Lambda;
     Y = 0.5 * (IT.transpose() * Y * IT);
   }
+  return SolveTransformed(std::move(Y));
+}
+
+Eigen::MatrixXd ChordFactor::SolveOuter(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
+  // U1'(u v')U1 = (U1'u)(U1'v)', and the Cayley congruence keeps it rank one: two matrix-vector
+  // products where Solve spends four matrix products.
+  Eigen::VectorXd a = U1.transpose() * u, b = U1.transpose() * v;
+  if (cayley) {
+    a -= Lambda.transpose() * a.eval();
+    b -= Lambda.transpose() * b.eval();
+    a *= 0.5;
+  }
+  return SolveTransformed(a * b.transpose());
+}
+
+Eigen::MatrixXd ChordFactor::SolveTransformed(Eigen::MatrixXd Y) const {
   if (discrete) SolveQuasiTriangular(&Lambda, &Lambda, nullptr, nullptr, -1.0, blocks, Y);
   else SolveQuasiTriangular(&Lambda, nullptr, nullptr, &Lambda, 1.0, blocks, Y);
   // D = P^-T Y P^-1 with P = E U1.

@@ -35,6 +35,13 @@ struct ChordFactor {
   // A_c W A_c' - E W E'). Neither symmetrizes; C may be any n x n matrix.
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& C) const;
   Eigen::MatrixXd SolveAdjoint(const Eigen::MatrixXd& C) const;
+  // Solve(u v'), the rank-one inputs of the condition estimate, for less.
+  Eigen::MatrixXd SolveOuter(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const;
+
+ private:
+  // The quasi-triangular solve and the back transformation, from Y = U1' C U1 (Cayley: the
+  // congruence by I - Lambda, halved) on.
+  Eigen::MatrixXd SolveTransformed(Eigen::MatrixXd Y) const;
 };
 
 struct SubspaceResult {

@@ -104,12 +104,27 @@ INSTANTIATE_TEST_SUITE_P(Routes, DareRoutes,
                            }
                          });
 
+TEST(Dare, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfThree) {
+  // condition = terms_norm ||Omega^-1||_1 / ||X||_F; the estimate of ||Omega^-1||_1 is a
+  // Hager-Higham lower bound, compared with the exact norm of the Kronecker inverse.
+  const Plant p;
+  for (auto method : {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil}) {
+    const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, p.S, With(method));
+    ASSERT_TRUE(r.solved()) << r.message;
+    const double terms = DareResidual(p.A, p.B, p.Q, p.R, p.S, {}, *r.solution).terms_norm;
+    const double estimate = r.condition_estimate * r.solution->norm() / terms;
+    const double exact =
+        testing::ClosedLoopInverseOneNorm(p.A - p.B * *r.gain, true);
+    EXPECT_LE(estimate, exact * (1.0 + 1e-10)) << ToString(method);
+    EXPECT_GE(estimate, exact / 3.0) << ToString(method);
+  }
+}
+
 // A dense DARE (uniform entries from std::mt19937, whose sequence the standard fixes; A
-// scaled to spectral radius 1.2): below the Schur crossover (2n < 75) the automatic route is
-// the reversed pencil QZ, at and above it the Cayley-transformed Schur form; both verified to
-// the same accuracy.
-TEST(Dare, AutomaticRouteFollowsTheSchurCrossover) {
-  for (const int n : {10, 37, 38, 45}) {
+// scaled to spectral radius 1.2): below 55 states the automatic route is the reversed pencil
+// QZ, from 55 on the Cayley-transformed Schur form; both verified to the same accuracy.
+TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossover) {
+  for (const int n : {10, 54, 55, 60}) {
     const int m = std::max(2, n / 10);
     std::mt19937 gen(20261216);
     auto uniform = [&] { return static_cast<double>(gen()) / 4294967296.0 - 0.5; };
@@ -122,7 +137,7 @@ TEST(Dare, AutomaticRouteFollowsTheSchurCrossover) {
     const RiccatiResult r = SolveDare(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
     ASSERT_TRUE(r.solved()) << "n = " << n << ": " << r.message;
     EXPECT_FALSE(r.fallback_used) << "n = " << n << ": " << r.method;
-    EXPECT_EQ(r.method_used, 2 * n < 75 ? RiccatiMethod::kExtendedPencil : RiccatiMethod::kCayleySchur)
+    EXPECT_EQ(r.method_used, n < 55 ? RiccatiMethod::kExtendedPencil : RiccatiMethod::kCayleySchur)
         << "n = " << n;
     EXPECT_LT(r.normalized_residual, 1e-14) << "n = " << n;
   }

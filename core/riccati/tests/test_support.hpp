@@ -36,6 +36,24 @@ inline Eigen::MatrixXd KroneckerStein(const Eigen::MatrixXd& A, const Eigen::Mat
   return Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
 }
 
+// The 1-norm of the inverse of the closed-loop operator on vec(D), exactly: Omega(D) =
+// Ac'D + D Ac (continuous) or Ac'D Ac - D (discrete), as a Kronecker matrix, inverted
+// densely; the largest column sum of |K^-1| (what Hager-Higham estimates from below).
+inline double ClosedLoopInverseOneNorm(const Eigen::MatrixXd& Ac, bool discrete) {
+  const Eigen::Index n = Ac.rows();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd K(n * n, n * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // Block (i, j) of kron(X, Y) is X(i, j) Y; vec(Ac'D) = kron(I, Ac') vec(D),
+      // vec(D Ac) = kron(Ac', I) vec(D), vec(Ac'D Ac) = kron(Ac', Ac') vec(D).
+      K.block(i * n, j * n, n, n) =
+          discrete ? Eigen::MatrixXd(Ac(j, i) * Ac.transpose() - I(i, j) * I)
+                   : Eigen::MatrixXd(I(i, j) * Ac.transpose() + Ac(j, i) * I);
+    }
+  return K.fullPivLu().inverse().cwiseAbs().colwise().sum().maxCoeff();
+}
+
 inline double MaxRealPart(const Eigen::MatrixXd& M) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues().real().maxCoeff();
 }

@@ -6,16 +6,15 @@ namespace galata::riccati {
 
 enum class RiccatiMethod {
   // CARE: Hamiltonian Schur when E = I and R is well conditioned; DARE: the Cayley-transformed
-  // Schur form when E = I and n >= 38 (for 2n < 75 LAPACK's Schur form runs its small-matrix
-  // QR, DLAHQR, which is slower than QZ of the reversed pencil, whose stable half needs no
-  // reordering). Either answer is verified, and when it fails (or the Schur route refuses)
-  // the pencil QZ is run and reported instead. Otherwise the pencil QZ.
+  // Schur form when E = I and n >= 55 (below, QZ of the reversed pencil, whose stable half
+  // needs no reordering, is faster). Either answer is verified, and when it fails (or the
+  // Schur route refuses) the pencil QZ is run and reported instead. Otherwise the pencil QZ.
   kAuto,
   kHamiltonianSchur,  // ordered real Schur form of the 2n Hamiltonian matrix (CARE, E = I only)
   kCayleySchur,       // DARE only: ordered real Schur form of the Cayley transform
                       // (L + M)^-1 (L - M) of the compressed pencil (unit circle -> axis);
-                      // about 1.2x faster than QZ on dense problems with n >= 60, no
-                      // faster at 38..60, slower below; unreliable on strongly
+                      // faster than QZ on dense problems from n = 55 on (1.2x at n = 100),
+                      // slower below; unreliable on strongly
                       // non-normal ones (its boundary test then refuses and kAuto falls back)
   kExtendedPencil,    // QZ of the (2n+m) extended pencil compressed to 2n (never forms R^-1)
 };
