@@ -167,7 +167,8 @@ RealSchur SmallRealSchur(const Eigen::MatrixXd& A, bool want_vectors) {
     f.T(i + 1, i) = h[1];
     f.T(i, i + 1) = h[2];
     f.T(i + 1, i + 1) = h[3];
-    if (i + 2 < n) f.T.block(i, i + 2, 2, n - i - 2) = (Z.transpose() * f.T.block(i, i + 2, 2, n - i - 2)).eval();
+    if (i + 2 < n)
+      f.T.block(i, i + 2, 2, n - i - 2) = (Z.transpose() * f.T.block(i, i + 2, 2, n - i - 2)).eval();
     if (i > 0) f.T.block(0, i, i, 2) = (f.T.block(0, i, i, 2) * Z).eval();
     if (want_vectors) f.U.middleCols(i, 2) = (f.U.middleCols(i, 2) * Z).eval();
     f.wr(i) = wr[0];

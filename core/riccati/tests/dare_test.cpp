@@ -105,18 +105,14 @@ INSTANTIATE_TEST_SUITE_P(Routes, DareRoutes,
                          });
 
 TEST(Dare, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfThree) {
-  // condition = terms_norm ||Omega^-1||_1 / ||X||_F; the estimate of ||Omega^-1||_1 is a
-  // Hager-Higham lower bound, compared with the exact norm of the Kronecker inverse.
   const Plant p;
   for (auto method : {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil}) {
     const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, p.S, With(method));
     ASSERT_TRUE(r.solved()) << r.message;
-    const double terms = DareResidual(p.A, p.B, p.Q, p.R, p.S, {}, *r.solution).terms_norm;
-    const double estimate = r.condition_estimate * r.solution->norm() / terms;
-    const double exact =
-        testing::ClosedLoopInverseOneNorm(p.A - p.B * *r.gain, true);
-    EXPECT_LE(estimate, exact * (1.0 + 1e-10)) << ToString(method);
-    EXPECT_GE(estimate, exact / 3.0) << ToString(method);
+    SCOPED_TRACE(ToString(method));
+    testing::ExpectInverseNormEstimateWithinAFactorOfThree(
+        r, DareResidual(p.A, p.B, p.Q, p.R, p.S, {}, *r.solution).terms_norm,
+        p.A - p.B * *r.gain, true);
   }
 }
 

@@ -5,6 +5,9 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "galata/riccati/result.hpp"
 
 namespace galata::riccati::testing {
 
@@ -52,6 +55,19 @@ inline double ClosedLoopInverseOneNorm(const Eigen::MatrixXd& Ac, bool discrete)
                    : Eigen::MatrixXd(I(i, j) * Ac.transpose() + Ac(j, i) * I);
     }
   return K.fullPivLu().inverse().cwiseAbs().colwise().sum().maxCoeff();
+}
+
+// condition_estimate = terms_norm ||Omega^-1||_1 / ||X||_F, and its estimate of ||Omega^-1||_1
+// is a Hager-Higham lower bound: at most the exact norm of the Kronecker inverse at the
+// closed loop Ac, and (on the well-conditioned plants of the tests) at least a third of it.
+inline void ExpectInverseNormEstimateWithinAFactorOfThree(const RiccatiResult& r,
+                                                          double terms_norm,
+                                                          const Eigen::MatrixXd& Ac,
+                                                          bool discrete) {
+  const double estimate = r.condition_estimate * r.solution->norm() / terms_norm;
+  const double exact = ClosedLoopInverseOneNorm(Ac, discrete);
+  EXPECT_LE(estimate, exact * (1.0 + 1e-10));
+  EXPECT_GE(estimate, exact / 3.0);
 }
 
 inline double MaxRealPart(const Eigen::MatrixXd& M) {
