@@ -139,6 +139,15 @@ double EstimateOneNorm(Eigen::Index n, const Outer& F_outer, const Adj& Fa) {
 // than the Cayley route's Schur form plus reordering (measured on dense problems: 0.9x its
 // time at n = 20..50, 1.05x at n = 60).
 constexpr Eigen::Index kDareCayleyMinStates = 55;
+// From this many states on, the automatic DARE route is the structure-preserving doubling
+// when it applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite):
+// 4 to 7 times faster than either direct route at n = 20..100 (level-3 products and one LU a
+// step, about 8 steps). Below, every route costs well under a millisecond and the direct
+// routes, which classify each eigenvalue against its perturbation radius, stay.
+constexpr Eigen::Index kDareDoublingMinStates = 20;
+// The doubling squares the closed loop's spectral radius rho at every step: 30 steps resolve
+// 1 - rho down to about 1e-8; closer to the unit circle the QZ route decides.
+constexpr int kMaxDoublingSteps = 30;
 
 constexpr double kExtendedRcond = 1e-3;
 constexpr double kExtendedStagnation = 1e-13;
@@ -207,13 +216,19 @@ Attempt Run(Equation equation, const Coefficients& c, const Scaling& scaling,
   SubspaceResult sub =
       method == RiccatiMethod::kHamiltonianSchur
           ? HamiltonianSubspace(s, options.boundary_factor, options.singular_rcond)
+      : method == RiccatiMethod::kDoubling
+          ? DoublingSubspace(s, options.pencil_rcond_threshold, kMaxDoublingSteps)
           : PencilSubspace(equation, s, options.boundary_factor, options.singular_rcond,
                            method == RiccatiMethod::kCayleySchur);
   result.subspace_rcond = sub.rcond;
+  result.doubling_steps = sub.doubling_steps;
   result.method = method == RiccatiMethod::kHamiltonianSchur
                       ? "Hamiltonian Schur (DGEES + DTRSEN)"
                   : method == RiccatiMethod::kCayleySchur
                       ? "Cayley-transformed compressed pencil Schur (DGEES + DTRSEN)"
+                  : method == RiccatiMethod::kDoubling
+                      ? "structure-preserving doubling (" + std::to_string(sub.doubling_steps) +
+                            " steps) + closed-loop Schur form"
                       : "compressed extended pencil QZ (DGGES + DTGSEN)";
   result.method += options.scale ? ", scaled" : ", unscaled";
   if (sub.status != RiccatiStatus::kSolved) {
@@ -500,22 +515,30 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
     throw std::invalid_argument(std::string(function) +
                                 ": RiccatiMethod::kCayleySchur is for the DARE; use "
                                 "kHamiltonianSchur, kExtendedPencil or kAuto");
+  if (method == RiccatiMethod::kDoubling && (care || c.has_e))
+    throw std::invalid_argument(std::string(function) +
+                                ": RiccatiMethod::kDoubling needs a DARE with E = I; use "
+                                "kExtendedPencil or kAuto");
   const bool automatic = method == RiccatiMethod::kAuto;
+  const Scaling scaling = options.scale ? ComputeScaling(c) : IdentityScaling(n, c.B.cols());
+  const Coefficients s = scaling.Apply(c);
   // The Schur routes are the faster ones, except for the DARE below kDareCayleyMinStates
-  // states, where the reversed pencil QZ is; their answers are verified like any other, and
-  // a failed one is replaced by the pencil QZ below. (The CARE's QZ route would have to
+  // states, where the reversed pencil QZ is, and from kDareDoublingMinStates on, where the
+  // doubling is; their answers are verified like any other, and a failed one is replaced by
+  // the pencil QZ below. (The CARE's QZ route would have to
   // reorder as much as its Hamiltonian Schur form, and is slower at every size.)
   if (automatic) {
     if (care)
       method = (!c.has_e && r_rcond >= options.pencil_rcond_threshold) ? RiccatiMethod::kHamiltonianSchur
                                                                        : RiccatiMethod::kExtendedPencil;
+    else if (n >= kDareDoublingMinStates &&
+             DoublingApplies(s, options.pencil_rcond_threshold, nullptr))
+      method = RiccatiMethod::kDoubling;
     else
       method = (!c.has_e && n >= kDareCayleyMinStates) ? RiccatiMethod::kCayleySchur
                                                       : RiccatiMethod::kExtendedPencil;
   }
 
-  const Scaling scaling = options.scale ? ComputeScaling(c) : IdentityScaling(n, c.B.cols());
-  const Coefficients s = scaling.Apply(c);
   Attempt attempt = Run(equation, c, scaling, s, method, options);
   // A Schur route whose answer fails verification is not the last word: QZ of the pencil is
   // the robust route. An eigenvalue on the axis found by the Hamiltonian Schur form is (its
@@ -529,10 +552,15 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
     attempt = Run(equation, c, scaling, s, RiccatiMethod::kExtendedPencil, options);
     attempt.result.method += " (after " + first + ")";
     attempt.result.fallback_used = true;
+    attempt.result.fallback_from = method;
   }
   RiccatiResult result = attempt.result;
+  // A doubling that failed (explicitly chosen: kAuto has fallen back) may have met a mode
+  // on the unit circle too.
   if (result.status == RiccatiStatus::kEigenvaluesOnBoundary ||
-      result.status == RiccatiStatus::kNoStabilisingSolution) {
+      result.status == RiccatiStatus::kNoStabilisingSolution ||
+      (result.status == RiccatiStatus::kNumericalFailure &&
+       result.method_used == RiccatiMethod::kDoubling)) {
     if (auto why = DiagnoseStructure(equation, c)) {
       result.status = why->status;
       result.message = why->message + "; " + result.message;

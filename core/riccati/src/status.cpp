@@ -42,6 +42,7 @@ const char* ToString(RiccatiMethod method) {
     case RiccatiMethod::kHamiltonianSchur: return "Hamiltonian Schur";
     case RiccatiMethod::kCayleySchur: return "Cayley Schur";
     case RiccatiMethod::kExtendedPencil: return "extended pencil QZ";
+    case RiccatiMethod::kDoubling: return "doubling";
   }
   return "unknown";
 }

@@ -1,5 +1,6 @@
 #include "subspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -84,17 +85,26 @@ Eigen::MatrixXd ChordFactor::SolveOuter(const Eigen::VectorXd& u, const Eigen::V
 Eigen::MatrixXd ChordFactor::SolveTransformed(Eigen::MatrixXd Y) const {
   if (discrete) SolveQuasiTriangular(&Lambda, &Lambda, nullptr, nullptr, -1.0, blocks, Y);
   else SolveQuasiTriangular(&Lambda, nullptr, nullptr, &Lambda, 1.0, blocks, Y);
-  // D = P^-T Y P^-1 with P = E U1.
+  return FromTransformed(Y);  // D = P^-T Y P^-1 with P = E U1
+}
+
+Eigen::MatrixXd ChordFactor::FromTransformed(const Eigen::MatrixXd& Y) const {
+  if (orthogonal) return U1 * Y * U1.transpose();
   const Eigen::MatrixXd Z = lu_pt.solve(Y);
   return lu_pt.solve(Z.transpose()).transpose();
+}
+
+Eigen::MatrixXd ChordFactor::ToTransformed(const Eigen::MatrixXd& C) const {
+  if (orthogonal) return U1.transpose() * C * U1;
+  const Eigen::MatrixXd Z = lu_p.solve(C);
+  return lu_p.solve(Z.transpose()).transpose();
 }
 
 Eigen::MatrixXd ChordFactor::SolveAdjoint(const Eigen::MatrixXd& C) const {
   // W = U1 V U1' with Lambda V + V Lambda' = P^-1 C P^-T (continuous) or
   // Lambda V Lambda' - V = P^-1 C P^-T (discrete); reversing rows and columns (J) turns
   // these lower quasi-triangular equations into upper ones in J Lambda' J.
-  const Eigen::MatrixXd Z = lu_p.solve(C);
-  Eigen::MatrixXd C1 = lu_p.solve(Z.transpose()).transpose();
+  Eigen::MatrixXd C1 = ToTransformed(C);
   if (cayley) {
     const Eigen::MatrixXd IT = Eigen::MatrixXd::Identity(Lambda.rows(), Lambda.cols()) - Lambda;
     C1 = 0.5 * (IT * C1 * IT.transpose());
@@ -428,6 +438,152 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
                                                 qz.T.topLeftCorner(n, n));
   }
   FinishSubspace(c, qz.Z.leftCols(n), singular_rcond, out);
+  return out;
+}
+
+bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string* why) {
+  auto refuse = [&](const std::string& reason) {
+    if (why != nullptr) *why = reason;
+    return false;
+  };
+  if (c.has_e) return refuse("it needs E = I");
+  Eigen::LLT<Eigen::MatrixXd> llt(c.R);
+  if (llt.info() != Eigen::Success) return refuse("R is not positive definite");
+  const double r_rcond = ReciprocalCondition(c.R);
+  if (!(r_rcond >= rcond_threshold)) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "R is ill conditioned (rcond " << r_rcond << ", below " << rcond_threshold << ")";
+    return refuse(os.str());
+  }
+  Eigen::MatrixXd Qhat = c.Q;
+  if (c.has_s) {
+    const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
+    Qhat -= V.transpose() * V;
+  }
+  // Pivoted LDL' (diagonal pivoting): a semidefinite matrix has D >= 0 up to rounding; an
+  // indefinite one shows a negative pivot or a zero pivot with a nonzero column.
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(0.5 * (Qhat + Qhat.transpose()));
+  const Eigen::VectorXd d = ldlt.vectorD();
+  const double dmax = d.cwiseAbs().maxCoeff();
+  if (ldlt.info() != Eigen::Success ||
+      d.minCoeff() < -static_cast<double>(d.size()) * kEps * std::max(dmax, Qhat.norm()))
+    return refuse("Q - S R^-1 S' is indefinite");
+  return true;
+}
+
+SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, int max_steps) {
+  SubspaceResult out;
+  std::string why;
+  if (!DoublingApplies(c, rcond_threshold, &why)) {
+    out.status = RiccatiStatus::kNumericalFailure;
+    out.message = "the doubling route does not apply: " + why +
+                  " (the direct routes, kAuto or kExtendedPencil, do not need it)";
+    return out;
+  }
+  const Eigen::Index n = c.A.rows();
+  // Standard symplectic form: A0 = A - B R^-1 S', G0 = B R^-1 B', H0 = Q - S R^-1 S', and
+  //   W = I + G H,  A <- A W^-1 A,  G <- G + A W^-1 G A',  H <- H + A' H W^-1 A,
+  // which squares the pencil's eigenvalues at every step; H converges to X quadratically at
+  // the rate of the closed loop's spectral radius squared, A to 0.
+  Eigen::LLT<Eigen::MatrixXd> llt(c.R);
+  const Eigen::MatrixXd Wt = llt.matrixL().solve(c.B.transpose());  // L^-1 B'
+  Eigen::MatrixXd Ak = c.A, G = Wt.transpose() * Wt, H = c.Q;
+  if (c.has_s) {
+    const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
+    Ak -= Wt.transpose() * V;
+    H -= V.transpose() * V;
+  }
+  H = 0.5 * (H + H.transpose()).eval();
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
+  Eigen::MatrixXd W(n, n), V1(n, n), V2(n, n), T(n, n), dH(n, n);
+  double change = std::numeric_limits<double>::infinity();
+  int step = 0;
+  bool converged = false;
+  while (step < max_steps) {
+    ++step;
+    W.setIdentity();
+    W.noalias() += G * H;
+    lu.compute(W);
+    V1 = lu.solve(Ak);
+    V2 = lu.solve(G);
+    T.noalias() = H * V1;
+    dH.noalias() = Ak.transpose() * T;
+    T.noalias() = Ak * V2;
+    G.noalias() += T * Ak.transpose();
+    T.noalias() = Ak * V1;
+    Ak.swap(T);
+    H += dH;
+    H = 0.5 * (H + H.transpose()).eval();
+    G = 0.5 * (G + G.transpose()).eval();
+    if (!H.allFinite() || !G.allFinite() || !Ak.allFinite()) {
+      out.status = RiccatiStatus::kNumericalFailure;
+      out.message = "the doubling produced non-finite numbers at step " + std::to_string(step);
+      return out;
+    }
+    const double h = H.norm(), previous = change;
+    change = h > 0.0 ? dH.norm() / h : dH.norm();
+    // Converged at the rounding level, or once the convergence is visibly quadratic below
+    // 1e-8: the error left is then about the next step's change, change^2.
+    if (change <= kEps || (change <= 1e-8 && change <= previous * std::sqrt(previous))) {
+      converged = true;
+      break;
+    }
+  }
+  out.doubling_steps = step;
+  if (!converged) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "the doubling did not converge in " << max_steps << " steps (last relative change "
+       << change << "): eigenvalues on or near the unit circle";
+    out.status = RiccatiStatus::kNumericalFailure;
+    out.message = os.str();
+    return out;
+  }
+  // The closed loop A_c = A - B K, K = (R + B'XB)^-1 (B'XA + S'), and its real Schur form
+  // A_c = U T U': the Stein operator's factorization (U1 = U, Lambda = T).
+  const Eigen::MatrixXd& X = H;
+  const Eigen::MatrixXd XB = X * c.B;
+  Eigen::MatrixXd M = c.R + c.B.transpose() * XB;
+  M = 0.5 * (M + M.transpose()).eval();
+  const Eigen::MatrixXd F = c.A.transpose() * XB + c.S;
+  Eigen::LLT<Eigen::MatrixXd> m_llt(M);
+  if (m_llt.info() != Eigen::Success) {
+    out.status = RiccatiStatus::kNumericalFailure;
+    out.message = "R + B'XB is not positive definite at the doubling's X";
+    return out;
+  }
+  const Eigen::MatrixXd K = m_llt.solve(F.transpose());
+  RealSchur schur = ComputeRealSchur(c.A - c.B * K, true);
+  if (schur.info != 0) {
+    out.status = RiccatiStatus::kNumericalFailure;
+    out.message = "the QR algorithm did not converge on the closed loop, info " +
+                  std::to_string(schur.info);
+    return out;
+  }
+  double radius = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    radius = std::max(radius, std::abs(std::complex<double>(schur.wr(i), schur.wi(i))));
+  if (!(radius < 1.0)) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "the doubling's X does not stabilise: max |lambda| of the closed loop = " << radius;
+    out.status = RiccatiStatus::kNumericalFailure;
+    out.message = os.str();
+    return out;
+  }
+  out.X = X;
+  out.rcond = 1.0;
+  out.chord.discrete = true;
+  out.chord.orthogonal = true;
+  out.chord.U1 = std::move(schur.U);
+  out.chord.Lambda = std::move(schur.T);
+  out.chord.blocks = DiagonalBlockStarts(out.chord.Lambda);
+  out.chord.Lambda_flip = Flip(out.chord.Lambda.transpose());
+  out.chord.blocks_flip = DiagonalBlockStarts(out.chord.Lambda_flip);
+  out.chord.available = true;
+  out.status = RiccatiStatus::kSolved;
+  out.message = "doubling converged in " + std::to_string(step) + " steps";
   return out;
 }
 

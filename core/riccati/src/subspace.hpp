@@ -18,6 +18,7 @@ namespace galata::riccati::detail {
 //   Hamiltonian Schur:  Lambda = T11
 //   pencil QZ:          Lambda = T11^-1 S11   (upper quasi-triangular like S11)
 //   Cayley Schur:       Lambda = (I + T11)(I - T11)^-1, kept as T11
+//   doubling:           Lambda = T, U1 = U from the real Schur form A_c = U T U' (E = I)
 // which turns Omega(D) = A_c'DE + E'DA_c (CARE) or A_c'DA_c - E'DE (DARE) into a
 // quasi-triangular equation for Y = (E U1)' D (E U1): Lambda'Y + Y Lambda = U1'CU1, or
 // Lambda'Y Lambda - Y = U1'CU1; for the Cayley form the Stein equation becomes
@@ -26,10 +27,11 @@ struct ChordFactor {
   bool available = false;
   bool discrete = false;  // Stein (Lambda'Y Lambda - Y) rather than Lyapunov
   bool cayley = false;    // Lambda holds the Cayley variable T11 (then discrete is false)
+  bool orthogonal = false;  // U1 is orthogonal and E = I: P^-1 = U1', no LU needed
   Eigen::MatrixXd Lambda, Lambda_flip;  // Lambda_flip = J Lambda' J, for the adjoint
   std::vector<int> blocks, blocks_flip;
   Eigen::MatrixXd U1;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_p, lu_pt;  // LU of P = E U1 and of P'
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_p, lu_pt;  // LU of P = E U1 and of P' (not orthogonal)
 
   // Solves Omega(D) = C, and the adjoint Omega*(W) = C (W -> A_c W E' + E W A_c', or
   // A_c W A_c' - E W E'). Neither symmetrizes; C may be any n x n matrix.
@@ -39,6 +41,9 @@ struct ChordFactor {
   Eigen::MatrixXd SolveOuter(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const;
 
  private:
+  // P^-T Y P^-1 and P^-1 C P^-T.
+  Eigen::MatrixXd FromTransformed(const Eigen::MatrixXd& Y) const;
+  Eigen::MatrixXd ToTransformed(const Eigen::MatrixXd& C) const;
   // The quasi-triangular solve and the back transformation, from Y = U1' C U1 (Cayley: the
   // congruence by I - Lambda, halved) on.
   Eigen::MatrixXd SolveTransformed(Eigen::MatrixXd Y) const;
@@ -48,7 +53,8 @@ struct SubspaceResult {
   RiccatiStatus status = RiccatiStatus::kNotRun;  // kSolved here means: candidate X available
   std::string message;
   Eigen::MatrixXd X;               // in the coordinates of the coefficients passed in
-  double rcond = 0.0;              // of E U1
+  double rcond = 0.0;              // of E U1 (1 for the doubling, whose basis is [I; X])
+  int doubling_steps = 0;          // doubling route only
   ChordFactor chord;
 };
 
@@ -58,5 +64,16 @@ SubspaceResult HamiltonianSubspace(const Coefficients& c, double boundary_factor
 // kNumericalFailure when L + M is too ill-conditioned to transform).
 SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double boundary_factor,
                               double singular_rcond, bool cayley);
+
+// Doubling route (DARE, E = I): whether the structure-preserving doubling applies, that is
+// R positive definite with rcond(R) >= rcond_threshold and Q - S R^-1 S' positive
+// semidefinite (then every iterate's I + G H is nonsingular). `why` says what fails.
+bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string* why);
+// X from the structure-preserving doubling algorithm on the symplectic pencil in standard
+// form (Chu, Fan, Lin & Wang, Int. J. Control 77, 2004; Lin & Xu, SIAM J. Matrix Anal. Appl.
+// 28, 2006), and the real Schur form of its closed loop for refinement and the condition
+// estimate. kNumericalFailure when it does not apply, does not converge within max_steps
+// (eigenvalues on or near the unit circle) or leaves an unstable closed loop.
+SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, int max_steps);
 
 }  // namespace galata::riccati::detail

@@ -207,6 +207,8 @@ TEST(Care, ExplicitHamiltonianRouteWithADescriptorThrows) {
                std::invalid_argument);
   EXPECT_THROW(SolveCare(p.A, p.B, p.Q, p.R, With(RiccatiMethod::kCayleySchur)),
                std::invalid_argument);
+  EXPECT_THROW(SolveCare(p.A, p.B, p.Q, p.R, With(RiccatiMethod::kDoubling)),
+               std::invalid_argument);
 }
 
 TEST(Care, BadInputThrowsNamingTheFunctionAndTheSizes) {

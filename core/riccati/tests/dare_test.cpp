@@ -95,18 +95,21 @@ TEST_P(DareRoutes, ZeroStateMatrixGivesXEqualToQ) {
 
 INSTANTIATE_TEST_SUITE_P(Routes, DareRoutes,
                          ::testing::Values(RiccatiMethod::kAuto, RiccatiMethod::kCayleySchur,
-                                           RiccatiMethod::kExtendedPencil),
+                                           RiccatiMethod::kExtendedPencil,
+                                           RiccatiMethod::kDoubling),
                          [](const auto& info) {
                            switch (info.param) {
                              case RiccatiMethod::kCayleySchur: return std::string("Cayley");
                              case RiccatiMethod::kExtendedPencil: return std::string("Pencil");
+                             case RiccatiMethod::kDoubling: return std::string("Doubling");
                              default: return std::string("Auto");
                            }
                          });
 
 TEST(Dare, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfThree) {
   const Plant p;
-  for (auto method : {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil}) {
+  for (auto method :
+       {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil, RiccatiMethod::kDoubling}) {
     const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, p.S, With(method));
     ASSERT_TRUE(r.solved()) << r.message;
     SCOPED_TRACE(ToString(method));
@@ -116,27 +119,112 @@ TEST(Dare, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfTh
   }
 }
 
-// A dense DARE (uniform entries from std::mt19937, whose sequence the standard fixes; A
-// scaled to spectral radius 1.2): below 55 states the automatic route is the reversed pencil
-// QZ, from 55 on the Cayley-transformed Schur form; both verified to the same accuracy.
-TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossover) {
-  for (const int n : {10, 54, 55, 60}) {
-    const int m = std::max(2, n / 10);
-    std::mt19937 gen(20261216);
-    auto uniform = [&] { return static_cast<double>(gen()) / 4294967296.0 - 0.5; };
-    MatrixXd A(n, n), B(n, m);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) A(i, j) = uniform();
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < n; ++i) B(i, j) = uniform();
-    A *= 1.2 / testing::SpectralRadius(A);
-    const RiccatiResult r = SolveDare(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
-    ASSERT_TRUE(r.solved()) << "n = " << n << ": " << r.message;
-    EXPECT_FALSE(r.fallback_used) << "n = " << n << ": " << r.method;
-    EXPECT_EQ(r.method_used, n < 55 ? RiccatiMethod::kExtendedPencil : RiccatiMethod::kCayleySchur)
-        << "n = " << n;
-    EXPECT_LT(r.normalized_residual, 1e-14) << "n = " << n;
+// A dense DARE with uniform entries from std::mt19937 (whose sequence the standard fixes), A
+// scaled to spectral radius 1.2; the last `uncontrollable` states form a block at z = 1 that B
+// does not reach (B's rows zero there), with no stabilising solution then.
+struct DenseDare {
+  MatrixXd A, B, Q, R;
+};
+DenseDare MakeDenseDare(int n, int m, int uncontrollable = 0) {
+  std::mt19937 gen(20261216);
+  auto uniform = [&] { return static_cast<double>(gen()) / 4294967296.0 - 0.5; };
+  const int k = n - uncontrollable;
+  DenseDare d{MatrixXd::Zero(n, n), MatrixXd::Zero(n, m), MatrixXd::Identity(n, n),
+              MatrixXd::Identity(m, m)};
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i < k; ++i) d.A(i, j) = uniform();
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < k; ++i) d.B(i, j) = uniform();
+  d.A.topLeftCorner(k, k) *= 1.2 / testing::SpectralRadius(d.A.topLeftCorner(k, k));
+  for (int i = k; i < n; ++i) d.A(i, i) = 1.0;
+  return d;
+}
+
+// Below 20 states the automatic route is the reversed pencil QZ; from 20 on the doubling
+// where it applies; where it does not (here R singular), the Cayley-transformed Schur form
+// from 55 states and the pencil QZ below. All verified to the same accuracy.
+TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossovers) {
+  struct Case {
+    int n;
+    bool singular_r;
+    RiccatiMethod expected;
+  };
+  for (const Case& k : {Case{10, false, RiccatiMethod::kExtendedPencil},
+                        Case{19, false, RiccatiMethod::kExtendedPencil},
+                        Case{20, false, RiccatiMethod::kDoubling},
+                        Case{60, false, RiccatiMethod::kDoubling},
+                        Case{30, true, RiccatiMethod::kExtendedPencil},
+                        Case{60, true, RiccatiMethod::kCayleySchur}}) {
+    const int m = std::max(2, k.n / 10);
+    DenseDare d = MakeDenseDare(k.n, m);
+    if (k.singular_r) d.R(0, 0) = 0.0;  // R + B'XB stays positive definite
+    const RiccatiResult r = SolveDare(d.A, d.B, d.Q, d.R);
+    SCOPED_TRACE("n = " + std::to_string(k.n) + (k.singular_r ? ", R singular" : ""));
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_FALSE(r.fallback_used) << r.method;
+    EXPECT_EQ(r.method_used, k.expected) << r.method;
+    EXPECT_LT(r.normalized_residual, 1e-14);
   }
+}
+
+TEST(Dare, DoublingAgreesWithThePencilQzWithACrossTerm) {
+  const int n = 30, m = 4;
+  DenseDare d = MakeDenseDare(n, m);
+  MatrixXd S = MatrixXd::Zero(n, m);
+  for (int j = 0; j < m; ++j) S(j, j) = 0.3;  // Q - S R^-1 S' = diag(0.91, ...) stays definite
+  const RiccatiResult dbl = SolveDare(d.A, d.B, d.Q, d.R, S, With(RiccatiMethod::kDoubling));
+  const RiccatiResult qz = SolveDare(d.A, d.B, d.Q, d.R, S, With(RiccatiMethod::kExtendedPencil));
+  ASSERT_TRUE(dbl.solved()) << dbl.message;
+  ASSERT_TRUE(qz.solved()) << qz.message;
+  EXPECT_GT(dbl.doubling_steps, 0);
+  EXPECT_LE(dbl.doubling_steps, 30);
+  EXPECT_EQ(qz.doubling_steps, 0);
+  EXPECT_EQ(dbl.subspace_rcond, 1.0);  // the basis [I; X]
+  EXPECT_LT(dbl.normalized_residual, 1e-14);
+  // Both within their first-order forward errors (condition x residual) of the true X.
+  const double allowed = 10.0 * (dbl.condition_estimate * dbl.normalized_residual +
+                                 qz.condition_estimate * qz.normalized_residual) + 1e-15;
+  EXPECT_TRUE(MatrixNear(*dbl.solution, *qz.solution, 0.0, allowed));
+  EXPECT_NEAR(dbl.stability_margin, qz.stability_margin, 1e-12);
+}
+
+TEST(Dare, DoublingThatCannotConvergeFallsBackAndTheModeIsDiagnosed) {
+  // A mode at z = 1 that B does not reach: the pencil has a pair on the unit circle, the
+  // doubling's H grows without bound there, and after 30 steps kAuto hands the problem to the
+  // pencil QZ, whose diagnosis names the mode.
+  const DenseDare d = MakeDenseDare(24, 3, 1);
+  const RiccatiResult r = SolveDare(d.A, d.B, d.Q, d.R);
+  EXPECT_EQ(r.status, RiccatiStatus::kNotStabilisable) << r.message;
+  EXPECT_FALSE(r.solution.has_value());
+  EXPECT_TRUE(r.fallback_used);
+  EXPECT_EQ(r.fallback_from, RiccatiMethod::kDoubling);
+  EXPECT_NE(r.method.find("did not converge in 30 steps"), std::string::npos) << r.method;
+  // Chosen explicitly, the doubling refuses by itself.
+  const RiccatiResult alone = SolveDare(d.A, d.B, d.Q, d.R, With(RiccatiMethod::kDoubling));
+  EXPECT_EQ(alone.status, RiccatiStatus::kNotStabilisable) << alone.message;
+  EXPECT_FALSE(alone.solution.has_value());
+}
+
+TEST(Dare, DoublingRefusesOutsideItsDomainAndNamesWhy) {
+  const Plant p;
+  struct Case {
+    MatrixXd Q, R;
+    const char* why;
+  };
+  MatrixXd singular_r = p.R;
+  singular_r(1, 1) = singular_r(1, 0) * singular_r(0, 1);  // det = 0
+  MatrixXd indefinite_q = p.Q;
+  indefinite_q(2, 2) = -1.0;
+  for (const Case& k : {Case{p.Q, singular_r, "R is not positive definite"},
+                        Case{indefinite_q, p.R, "Q - S R^-1 S' is indefinite"}}) {
+    const RiccatiResult r = SolveDare(p.A, p.B, k.Q, k.R, With(RiccatiMethod::kDoubling));
+    EXPECT_EQ(r.status, RiccatiStatus::kNumericalFailure) << r.message;
+    EXPECT_FALSE(r.solution.has_value());
+    EXPECT_NE(r.message.find(k.why), std::string::npos) << r.message;
+  }
+  EXPECT_THROW(SolveDare(p.A, p.B, p.Q, p.R, p.S, MatrixXd::Identity(4, 4),
+                         With(RiccatiMethod::kDoubling)),
+               std::invalid_argument);
 }
 
 TEST(Dare, SingularRIsAcceptedWhenRPlusBXBIsNot) {

@@ -69,7 +69,8 @@ TEST(DareProperty, RandomProblemsGiveSymmetricStabilisingSolutionsOnEveryRoute) 
     const int n = 3 + static_cast<int>(seed) * 3, m = 2 + n / 5;
     const Problem p = Random(n, m, 100 + seed, true);
     MatrixXd reference;
-    for (auto method : {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil}) {
+    for (auto method :
+         {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil, RiccatiMethod::kDoubling}) {
       RiccatiOptions o;
       o.method = method;
       const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, o);

@@ -20,14 +20,17 @@ std::string Sci(double v) {
   return buffer;
 }
 
-std::string Route(const RiccatiResult& r, bool care) {
-  std::string route = r.method_used == RiccatiMethod::kHamiltonianSchur ? "Hamiltonian Schur"
-                      : r.method_used == RiccatiMethod::kCayleySchur  ? "Cayley Schur"
-                                                                       : "pencil QZ";
-  // kAuto's fallback replaces the collection's Schur route: Hamiltonian for the CARE,
-  // Cayley-transformed for the DARE.
-  if (r.fallback_used)
-    route += care ? " (after Hamiltonian Schur)" : " (after Cayley Schur)";
+std::string Route(const RiccatiResult& r) {
+  auto name = [](RiccatiMethod m) {
+    return m == RiccatiMethod::kHamiltonianSchur ? "Hamiltonian Schur"
+           : m == RiccatiMethod::kCayleySchur    ? "Cayley Schur"
+           : m == RiccatiMethod::kDoubling       ? "doubling"
+                                                 : "pencil QZ";
+  };
+  std::string route = name(r.method_used);
+  if (r.method_used == RiccatiMethod::kDoubling)
+    route += " (" + std::to_string(r.doubling_steps) + " steps)";
+  if (r.fallback_used) route += std::string(" (after ") + name(r.fallback_from) + ")";
   if (r.status == RiccatiStatus::kSolved || r.refinement_iterations > 0) {
     route += "; " + std::to_string(r.refinement_iterations - r.newton_steps) + " chord";
     if (r.newton_steps > 0) route += " + " + std::to_string(r.newton_steps) + " Newton";
@@ -60,7 +63,7 @@ std::string Row(const BenchmarkRun& run, bool include_timings) {
   else
     os << "-";
   os << " | " << (std::isfinite(r.condition_estimate) ? Sci(r.condition_estimate) : "-");
-  os << " | " << Route(r, run.label.rfind("CAREX", 0) == 0);
+  os << " | " << Route(r);
   if (include_timings) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.1f", 1e3 * r.wall_time_s);

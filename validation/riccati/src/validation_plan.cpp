@@ -8,7 +8,8 @@ namespace galata::riccati {
 std::vector<RiccatiMethod> ValidationRoutes(Collection collection) {
   if (collection == Collection::kCarex)
     return {RiccatiMethod::kAuto, RiccatiMethod::kHamiltonianSchur, RiccatiMethod::kExtendedPencil};
-  return {RiccatiMethod::kAuto, RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil};
+  return {RiccatiMethod::kAuto, RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil,
+          RiccatiMethod::kDoubling};
 }
 
 std::string RouteName(RiccatiMethod method) {
@@ -17,6 +18,7 @@ std::string RouteName(RiccatiMethod method) {
     case RiccatiMethod::kHamiltonianSchur: return "Hamiltonian";
     case RiccatiMethod::kCayleySchur: return "Cayley";
     case RiccatiMethod::kExtendedPencil: return "Pencil";
+    case RiccatiMethod::kDoubling: return "Doubling";
   }
   return "Unknown";
 }
@@ -51,7 +53,17 @@ bool KnownRouteLimitation(const BenchmarkExample& example, RiccatiMethod route) 
   if (route == RiccatiMethod::kHamiltonianSchur) return id == "CAREX_2_4_epsilon_1e_08";
   if (route == RiccatiMethod::kCayleySchur)
     return id == "DAREX_1_7" || id == "DAREX_4_1_r_1_n_200" || id == "DAREX_4_1_r_1e_06_n_100";
+  if (route == RiccatiMethod::kDoubling)  // outside its domain: R not positive definite ...
+    return id == "DAREX_1_1" || id == "DAREX_1_2" || id == "DAREX_1_4" ||
+           id == "DAREX_1_9" || id == "DAREX_1_11";  // ... or Q - S R^-1 S' indefinite
   return false;
+}
+
+ExpectedOutcome RouteExpectation(const BenchmarkExample& example, RiccatiMethod route) {
+  if (route == RiccatiMethod::kDoubling &&
+      example.Identifier() == "DAREX_2_5_tau_1e_10_D_1_K_1_r_0_25")
+    return ExpectedOutcome::kStabilisingSolution;
+  return example.expected;
 }
 
 }  // namespace galata::riccati

@@ -28,6 +28,11 @@ TEST(DarexValidationRoutes, CayleySchurAndPencilQzAgreeWithinTheirForwardErrors)
     testing::CheckRoutesAgree(e, RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil);
 }
 
+TEST(DarexValidationRoutes, DoublingAndPencilQzAgreeWithinTheirForwardErrors) {
+  for (const BenchmarkExample& e : DarexValidationSet())
+    testing::CheckRoutesAgree(e, RiccatiMethod::kDoubling, RiccatiMethod::kExtendedPencil);
+}
+
 TEST(DarexValidation, Example14IsSolvedWithTheCorrectedEntry) {
   // R singular, Q indefinite: the stabilising X has X(3,3) = -9.9 (BB02AD states 0).
   const BenchmarkExample e = MakeDarex(1, 4);
@@ -39,11 +44,22 @@ TEST(DarexValidation, Example14IsSolvedWithTheCorrectedEntry) {
 }
 
 TEST(DarexValidation, Example25MarginIsSqrtFiveOverTau) {
-  // Measured where it is resolvable; the expectation for tau = 1e10 (margin 2.2e-10, below the
-  // sqrt(eps) spread of a double eigenvalue at z = 1) rests on it.
+  // Measured where the pencil QZ resolves it; the expectation for tau = 1e10 (margin 2.2e-10,
+  // below the sqrt(eps) spread of the pencil's eigenvalue pair at z = 1) rests on it.
   for (double tau : {1e4, 1e6, 1e8}) {
     const BenchmarkRun run = RunBenchmarkExample(MakeDarex(2, 5, {{tau, 1.0, 1.0, 0.25}, 0}));
     ASSERT_TRUE(run.result.solved()) << tau;
+    EXPECT_NEAR(run.result.stability_margin * tau / std::sqrt(5.0), 1.0, 1e-3) << tau;
+  }
+  // The doubling never separates that pair, and its closed loop (verified by the solver's
+  // residual and eigenvalues) has the margin of the closed form at every tau, 1e10 included.
+  RiccatiOptions doubling;
+  doubling.method = RiccatiMethod::kDoubling;
+  for (double tau : {1e4, 1e8, 1e10}) {
+    const BenchmarkRun run =
+        RunBenchmarkExample(MakeDarex(2, 5, {{tau, 1.0, 1.0, 0.25}, 0}), doubling);
+    ASSERT_TRUE(run.result.solved()) << tau << ": " << run.result.message;
+    EXPECT_LE(run.result.normalized_residual, 1e-13) << tau;
     EXPECT_NEAR(run.result.stability_margin * tau / std::sqrt(5.0), 1.0, 1e-3) << tau;
   }
 }

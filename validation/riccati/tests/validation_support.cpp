@@ -77,7 +77,7 @@ void CheckInstance(const Instance& instance) {
     EXPECT_TRUE(IsRefusal(r.status));
     return;
   }
-  switch (e.expected) {
+  switch (RouteExpectation(e, instance.route)) {
     case ExpectedOutcome::kStabilisingSolution: {
       ASSERT_TRUE(r.solved());
       const Eigen::MatrixXd& X = *r.solution;

@@ -44,13 +44,17 @@ struct RiccatiResult {
   // First-order relative condition number estimate: ||dX||_F / ||X||_F is bounded by about
   // condition_estimate * normalized_residual (Byers 1985, with sep estimated in the 1-norm).
   double condition_estimate = std::numeric_limits<double>::quiet_NaN();
-  // Reciprocal condition number of the basis U1 of the stable subspace (X = U2 (E U1)^-1).
+  // Reciprocal condition number of the basis U1 of the stable subspace (X = U2 (E U1)^-1);
+  // 1 for the doubling, whose basis is [I; X].
   double subspace_rcond = std::numeric_limits<double>::quiet_NaN();
+  // Steps of the structure-preserving doubling (kDoubling), 0 for the direct routes.
+  int doubling_steps = 0;
   // Relative size of the last refinement correction, ||dX||_F / ||X||_F (0 if none).
   double last_relative_correction = 0.0;
 
   RiccatiMethod method_used = RiccatiMethod::kAuto;
-  bool fallback_used = false;     // kAuto: the pencil QZ replaced a Schur route's failed answer
+  bool fallback_used = false;     // kAuto: the pencil QZ replaced a faster route's failed answer
+  RiccatiMethod fallback_from = RiccatiMethod::kAuto;  // ... the route it replaced
   std::string method;             // e.g. "compressed extended pencil QZ ...; 2 chord + 1 Hewer steps"
   int refinement_iterations = 0;  // steps taken: chord steps (on the subspace's closed loop)
   int newton_steps = 0;           // ... of which Newton (Kleinman/Hewer) steps

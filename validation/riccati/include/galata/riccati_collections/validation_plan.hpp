@@ -10,9 +10,11 @@
 
 namespace galata::riccati {
 
-// CAREX: kAuto, kHamiltonianSchur, kExtendedPencil; DAREX: kAuto, kCayleySchur, kExtendedPencil.
+// CAREX: kAuto, kHamiltonianSchur, kExtendedPencil; DAREX: kAuto, kCayleySchur, kExtendedPencil,
+// kDoubling.
 std::vector<RiccatiMethod> ValidationRoutes(Collection collection);
-std::string RouteName(RiccatiMethod method);  // "Auto", "Hamiltonian", "Cayley", "Pencil"
+// "Auto", "Hamiltonian", "Cayley", "Pencil", "Doubling"
+std::string RouteName(RiccatiMethod method);
 
 // "CAREX_2_1_epsilon_1e_06_default_Auto": the parameter name of the validation test.
 std::string ValidationInstanceName(const BenchmarkExample& example, RiccatiMethod route);
@@ -27,7 +29,16 @@ double ResidualGate(const BenchmarkExample& example);
 // An explicit route that refuses an example with a solution: the Hamiltonian Schur form on
 // CAREX 2.4 at epsilon = 1e-8 (its subspace is accurate to 1e-8 only, and the closed-loop
 // margin is 1.4e-8), the Cayley transform on DAREX 1.7 (z = -1 nearly an eigenvalue) and on
-// DAREX 4.1 at n = 200 and r = 1e-6 (nilpotent closed loop: first-order radii meaningless).
+// DAREX 4.1 at n = 200 and r = 1e-6 (nilpotent closed loop: first-order radii meaningless),
+// and the doubling outside its domain: R not positive definite (DAREX 1.1, 1.2, 1.4) or
+// Q - S R^-1 S' indefinite (DAREX 1.9, 1.11).
 bool KnownRouteLimitation(const BenchmarkExample& example, RiccatiMethod route);
+
+// The outcome an explicit route must reach: the example's own, except where a route resolves
+// what the direct routes cannot. DAREX 2.5 at tau = 1e10 (margin sqrt(5)/tau = 2.2e-10, below
+// the spread of the pencil's eigenvalue pair at z = 1 that QZ must separate) is solved by the
+// doubling, which never separates them: DarexValidation.Example25MarginIsSqrtFiveOverTau checks
+// that answer against the closed form.
+ExpectedOutcome RouteExpectation(const BenchmarkExample& example, RiccatiMethod route);
 
 }  // namespace galata::riccati
