@@ -5,6 +5,8 @@
 //   BM_CarexSprings/<l>       CAREX 4.3 (coupled springs, dashpots and masses, n = 2l) at n = 20, 100
 //   BM_DareRandom/<n>/<v>     a dense DARE: A with spectral radius 1.2, m = n / 10, Q = I, R = I
 //   BM_DarexShift/<n>         DAREX 4.1 (shift structure) at n = 100
+// From 20 states the automatic route of both equations is the structure-preserving doubling
+// (label "structure-preserving doubling"), with the direct routes as fallback.
 // Counters: normalized_residual (the answer's evidence), refinement_steps, condition_estimate
 // (NaN when not estimated), and the method in
 // the label. Each solve includes the verification (residual, closed-loop eigenvalues) and the
@@ -75,9 +77,8 @@ void BM_DareRandom(benchmark::State& state) {
   }
   Report(state, res);
 }
-// Second argument: 0 the default (automatic route: the Cayley-transformed Schur form), 1 the
-// pencil QZ (what the automatic route falls back to), 2 the default without the condition
-// estimate.
+// Second argument: 0 the default (automatic route: the doubling), 1 the pencil QZ (what the
+// automatic route falls back to), 2 the default without the condition estimate.
 BENCHMARK(BM_DareRandom)->ArgsProduct({{20, 50, 100}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 void BM_DarexShift(benchmark::State& state) {

@@ -139,15 +139,18 @@ double EstimateOneNorm(Eigen::Index n, const Outer& F_outer, const Adj& Fa) {
 // than the Cayley route's Schur form plus reordering (measured on dense problems: 0.9x its
 // time at n = 20..50, 1.05x at n = 60).
 constexpr Eigen::Index kDareCayleyMinStates = 55;
-// From this many states on, the automatic DARE route is the structure-preserving doubling
-// when it applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite):
-// 4 to 7 times faster than either direct route at n = 20..100 (level-3 products and one LU a
-// step, about 8 steps). Below, every route costs well under a millisecond and the direct
-// routes, which classify each eigenvalue against its perturbation radius, stay.
-constexpr Eigen::Index kDareDoublingMinStates = 20;
+// From this many states on, the automatic route is the structure-preserving doubling when it
+// applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite): 4 to 7
+// times faster than the direct routes at n = 20..100 (level-3 products and one LU a step,
+// 7 to 10 steps). Below, every route costs well under a millisecond and the direct routes,
+// which classify each eigenvalue against its perturbation radius, stay.
+constexpr Eigen::Index kDoublingMinStates = 20;
 // The doubling squares the closed loop's spectral radius rho at every step: 30 steps resolve
 // 1 - rho down to about 1e-8; closer to the unit circle the QZ route decides.
 constexpr int kMaxDoublingSteps = 30;
+// A doubling's answer is accepted at or below this normalized residual (the target
+// for every collection example); kAuto then runs the direct route instead.
+constexpr double kDoublingAcceptedResidual = 1e-13;
 
 constexpr double kExtendedRcond = 1e-3;
 constexpr double kExtendedStagnation = 1e-13;
@@ -217,7 +220,7 @@ Attempt Run(Equation equation, const Coefficients& c, const Scaling& scaling,
       method == RiccatiMethod::kHamiltonianSchur
           ? HamiltonianSubspace(s, options.boundary_factor, options.singular_rcond)
       : method == RiccatiMethod::kDoubling
-          ? DoublingSubspace(s, options.pencil_rcond_threshold, kMaxDoublingSteps)
+          ? DoublingSubspace(equation, s, options.pencil_rcond_threshold, kMaxDoublingSteps)
           : PencilSubspace(equation, s, options.boundary_factor, options.singular_rcond,
                            method == RiccatiMethod::kCayleySchur);
   result.subspace_rcond = sub.rcond;
@@ -227,8 +230,11 @@ Attempt Run(Equation equation, const Coefficients& c, const Scaling& scaling,
                   : method == RiccatiMethod::kCayleySchur
                       ? "Cayley-transformed compressed pencil Schur (DGEES + DTRSEN)"
                   : method == RiccatiMethod::kDoubling
-                      ? "structure-preserving doubling (" + std::to_string(sub.doubling_steps) +
-                            " steps) + closed-loop Schur form"
+                      ? std::string(care ? "Cayley-transformed " : "") +
+                            "structure-preserving doubling (" +
+                            std::to_string(sub.doubling_steps) + " steps" +
+                            (care ? ", gamma " + Fixed(sub.cayley_shift) : std::string()) +
+                            ") + closed-loop Schur form"
                       : "compressed extended pencil QZ (DGGES + DTGSEN)";
   result.method += options.scale ? ", scaled" : ", unscaled";
   if (sub.status != RiccatiStatus::kSolved) {
@@ -515,52 +521,65 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
     throw std::invalid_argument(std::string(function) +
                                 ": RiccatiMethod::kCayleySchur is for the DARE; use "
                                 "kHamiltonianSchur, kExtendedPencil or kAuto");
-  if (method == RiccatiMethod::kDoubling && (care || c.has_e))
+  if (method == RiccatiMethod::kDoubling && c.has_e)
     throw std::invalid_argument(std::string(function) +
-                                ": RiccatiMethod::kDoubling needs a DARE with E = I; use "
-                                "kExtendedPencil or kAuto");
+                                ": RiccatiMethod::kDoubling needs E = I; use kExtendedPencil or "
+                                "kAuto");
   const bool automatic = method == RiccatiMethod::kAuto;
   const Scaling scaling = options.scale ? ComputeScaling(c) : IdentityScaling(n, c.B.cols());
   const Coefficients s = scaling.Apply(c);
-  // The Schur routes are the faster ones, except for the DARE below kDareCayleyMinStates
-  // states, where the reversed pencil QZ is, and from kDareDoublingMinStates on, where the
-  // doubling is; their answers are verified like any other, and a failed one is replaced by
+  // The doubling is the fastest from kDoublingMinStates on; below, the Schur routes, except
+  // for the DARE below kDareCayleyMinStates states, where the reversed pencil QZ is; their answers are verified like any other, and a failed one is replaced by
   // the pencil QZ below. (The CARE's QZ route would have to
   // reorder as much as its Hamiltonian Schur form, and is slower at every size.)
   if (automatic) {
-    if (care)
+    if (n >= kDoublingMinStates && DoublingApplies(s, options.pencil_rcond_threshold, nullptr))
+      method = RiccatiMethod::kDoubling;
+    else if (care)
       method = (!c.has_e && r_rcond >= options.pencil_rcond_threshold) ? RiccatiMethod::kHamiltonianSchur
                                                                        : RiccatiMethod::kExtendedPencil;
-    else if (n >= kDareDoublingMinStates &&
-             DoublingApplies(s, options.pencil_rcond_threshold, nullptr))
-      method = RiccatiMethod::kDoubling;
     else
       method = (!c.has_e && n >= kDareCayleyMinStates) ? RiccatiMethod::kCayleySchur
                                                       : RiccatiMethod::kExtendedPencil;
   }
 
   Attempt attempt = Run(equation, c, scaling, s, method, options);
-  // A Schur route whose answer fails verification is not the last word: QZ of the pencil is
-  // the robust route. An eigenvalue on the axis found by the Hamiltonian Schur form is (its
-  // QR step is backward stable for H itself).
-  const bool hamiltonian_boundary = method == RiccatiMethod::kHamiltonianSchur &&
-                                    attempt.subspace_failed &&
-                                    attempt.result.status == RiccatiStatus::kEigenvaluesOnBoundary;
-  if (automatic && method != RiccatiMethod::kExtendedPencil && !attempt.result.solved() &&
-      !hamiltonian_boundary) {
+  auto fall_back = [&](RiccatiMethod next) {
     const std::string first = attempt.result.method + ": " + attempt.result.message;
-    attempt = Run(equation, c, scaling, s, RiccatiMethod::kExtendedPencil, options);
+    const RiccatiMethod from =
+        attempt.result.fallback_used ? attempt.result.fallback_from : attempt.result.method_used;
+    attempt = Run(equation, c, scaling, s, next, options);
     attempt.result.method += " (after " + first + ")";
     attempt.result.fallback_used = true;
-    attempt.result.fallback_from = method;
+    attempt.result.fallback_from = from;
+  };
+  // A doubling's answer is kept only at the accuracy the direct routes reach: on
+  // ill-conditioned problems its X can stay above that even after refinement (the chain of
+  // 21 integrators, CAREX 4.1: 6e-11). A failed or less accurate doubling of the CARE hands
+  // over to the Hamiltonian Schur form (its direct route when E = I and R is positive
+  // definite, the doubling's domain), of the DARE to the pencil QZ below.
+  if (method == RiccatiMethod::kDoubling && attempt.result.solved() &&
+      attempt.result.normalized_residual > kDoublingAcceptedResidual) {
+    attempt.result.status = RiccatiStatus::kResidualTooLarge;
+    attempt.result.message = "normalized residual " + Fixed(attempt.result.normalized_residual) +
+                             " above the direct routes' " + Fixed(kDoublingAcceptedResidual);
+    attempt.result.solution.reset();
+    attempt.result.gain.reset();
   }
+  if (automatic && care && method == RiccatiMethod::kDoubling && !attempt.result.solved())
+    fall_back(RiccatiMethod::kHamiltonianSchur);
+  // A faster route whose answer fails verification is not the last word: QZ of the pencil is
+  // the robust route. An eigenvalue on the axis found by the Hamiltonian Schur form is (its
+  // QR step is backward stable for H itself).
+  const bool hamiltonian_boundary =
+      attempt.result.method_used == RiccatiMethod::kHamiltonianSchur && attempt.subspace_failed &&
+      attempt.result.status == RiccatiStatus::kEigenvaluesOnBoundary;
+  if (automatic && attempt.result.method_used != RiccatiMethod::kExtendedPencil &&
+      !attempt.result.solved() && !hamiltonian_boundary)
+    fall_back(RiccatiMethod::kExtendedPencil);
   RiccatiResult result = attempt.result;
-  // A doubling that failed (explicitly chosen: kAuto has fallen back) may have met a mode
-  // on the unit circle too.
   if (result.status == RiccatiStatus::kEigenvaluesOnBoundary ||
-      result.status == RiccatiStatus::kNoStabilisingSolution ||
-      (result.status == RiccatiStatus::kNumericalFailure &&
-       result.method_used == RiccatiMethod::kDoubling)) {
+      result.status == RiccatiStatus::kNoStabilisingSolution) {
     if (auto why = DiagnoseStructure(equation, c)) {
       result.status = why->status;
       result.message = why->message + "; " + result.message;

@@ -441,6 +441,52 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   return out;
 }
 
+namespace {
+
+// The CARE's Hamiltonian [A -G; -H -A'] in the standard symplectic form of its Cayley
+// transform (H + gamma I)(H - gamma I)^-1, which maps the left half plane into the unit disc
+// (Chu, Fan & Lin, Linear Algebra Appl. 396, 2005):
+//   A_g = A - gamma I,  W = A_g + G A_g^-T H,
+//   A0 = I + 2 gamma W^-1,  G0 = 2 gamma A_g^-1 G W^-T,  H0 = 2 gamma W^-T H A_g^-1.
+// The closed loop's eigenvalue lambda becomes (lambda + gamma)/(lambda - gamma), whose
+// magnitude the doubling squares: gamma is the geometric mean of the Hamiltonian's eigenvalue
+// magnitudes, |det|^(1/2n) from its LU, which balances the two ends of the spectrum.
+bool CayleyStart(Eigen::MatrixXd& A, Eigen::MatrixXd& G, Eigen::MatrixXd& H, double& gamma,
+                 SubspaceResult& out) {
+  const Eigen::Index n = A.rows();
+  auto fail = [&](const std::string& why) {
+    out.status = RiccatiStatus::kNumericalFailure;
+    out.message = "the doubling's Cayley transform failed: " + why;
+    return false;
+  };
+  Eigen::MatrixXd Ham(2 * n, 2 * n);
+  Ham << A, -G, -H, -A.transpose();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu_h(Ham);
+  double log_det = 0.0;
+  for (Eigen::Index i = 0; i < 2 * n; ++i) log_det += std::log(std::abs(lu_h.matrixLU()(i, i)));
+  gamma = std::exp(log_det / static_cast<double>(2 * n));
+  if (!(gamma > 0.0) || !std::isfinite(gamma))
+    return fail("the Hamiltonian is singular (an eigenvalue at 0)");
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd Ag = A - gamma * I;
+  if (!(ReciprocalCondition(Ag) >= 1e-8)) return fail("A - gamma I is ill conditioned");
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu_a(Ag), lu_at(Ag.transpose());
+  const Eigen::MatrixXd AgtH = lu_at.solve(H);  // A_g^-T H; its transpose is H A_g^-1
+  const Eigen::MatrixXd W = Ag + G * AgtH;
+  if (!(ReciprocalCondition(W) >= 1e-8))
+    return fail("A_g + G A_g^-T H is ill conditioned (gamma near an eigenvalue)");
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu_w(W);
+  const Eigen::MatrixXd Winv = lu_w.inverse();
+  const Eigen::MatrixXd G0 = 2.0 * gamma * (lu_a.solve(G) * Winv.transpose());
+  const Eigen::MatrixXd H0 = 2.0 * gamma * (Winv.transpose() * AgtH.transpose());
+  A = I + 2.0 * gamma * Winv;
+  G = 0.5 * (G0 + G0.transpose());
+  H = 0.5 * (H0 + H0.transpose());
+  return true;
+}
+
+}  // namespace
+
 bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string* why) {
   auto refuse = [&](const std::string& reason) {
     if (why != nullptr) *why = reason;
@@ -461,18 +507,17 @@ bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string*
     const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
     Qhat -= V.transpose() * V;
   }
-  // Pivoted LDL' (diagonal pivoting): a semidefinite matrix has D >= 0 up to rounding; an
-  // indefinite one shows a negative pivot or a zero pivot with a nonzero column.
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(0.5 * (Qhat + Qhat.transpose()));
-  const Eigen::VectorXd d = ldlt.vectorD();
-  const double dmax = d.cwiseAbs().maxCoeff();
-  if (ldlt.info() != Eigen::Success ||
-      d.minCoeff() < -static_cast<double>(d.size()) * kEps * std::max(dmax, Qhat.norm()))
+  // Semidefinite up to rounding: Cholesky succeeds after a shift of 100 n eps ||Qhat||_F.
+  Qhat = 0.5 * (Qhat + Qhat.transpose()).eval();
+  const double shift = 100.0 * static_cast<double>(Qhat.rows()) * kEps * Qhat.norm();
+  Qhat.diagonal().array() += std::max(shift, std::numeric_limits<double>::min());
+  if (Eigen::LLT<Eigen::MatrixXd>(Qhat).info() != Eigen::Success)
     return refuse("Q - S R^-1 S' is indefinite");
   return true;
 }
 
-SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, int max_steps) {
+SubspaceResult DoublingSubspace(Equation equation, const Coefficients& c, double rcond_threshold,
+                                int max_steps) {
   SubspaceResult out;
   std::string why;
   if (!DoublingApplies(c, rcond_threshold, &why)) {
@@ -482,7 +527,9 @@ SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, i
     return out;
   }
   const Eigen::Index n = c.A.rows();
-  // Standard symplectic form: A0 = A - B R^-1 S', G0 = B R^-1 B', H0 = Q - S R^-1 S', and
+  const bool care = equation == Equation::kCare;
+  // Standard symplectic form (DARE): A0 = A - B R^-1 S', G0 = B R^-1 B', H0 = Q - S R^-1 S',
+  // and then
   //   W = I + G H,  A <- A W^-1 A,  G <- G + A W^-1 G A',  H <- H + A' H W^-1 A,
   // which squares the pencil's eigenvalues at every step; H converges to X quadratically at
   // the rate of the closed loop's spectral radius squared, A to 0.
@@ -495,6 +542,7 @@ SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, i
     H -= V.transpose() * V;
   }
   H = 0.5 * (H + H.transpose()).eval();
+  if (care && !CayleyStart(Ak, G, H, out.cayley_shift, out)) return out;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
   Eigen::MatrixXd W(n, n), V1(n, n), V2(n, n), T(n, n), dH(n, n);
   double change = std::numeric_limits<double>::infinity();
@@ -517,6 +565,7 @@ SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, i
     H = 0.5 * (H + H.transpose()).eval();
     G = 0.5 * (G + G.transpose()).eval();
     if (!H.allFinite() || !G.allFinite() || !Ak.allFinite()) {
+      out.doubling_steps = step;
       out.status = RiccatiStatus::kNumericalFailure;
       out.message = "the doubling produced non-finite numbers at step " + std::to_string(step);
       return out;
@@ -540,13 +589,15 @@ SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, i
     out.message = os.str();
     return out;
   }
-  // The closed loop A_c = A - B K, K = (R + B'XB)^-1 (B'XA + S'), and its real Schur form
-  // A_c = U T U': the Stein operator's factorization (U1 = U, Lambda = T).
+  // The closed loop A_c = A - B K, K = R^-1 (B'X + S') (CARE) or (R + B'XB)^-1 (B'XA + S')
+  // (DARE), and its real Schur form A_c = U T U': the Lyapunov or Stein operator's
+  // factorization (U1 = U, Lambda = T).
   const Eigen::MatrixXd& X = H;
   const Eigen::MatrixXd XB = X * c.B;
-  Eigen::MatrixXd M = c.R + c.B.transpose() * XB;
+  Eigen::MatrixXd M = c.R;
+  if (!care) M += c.B.transpose() * XB;
   M = 0.5 * (M + M.transpose()).eval();
-  const Eigen::MatrixXd F = c.A.transpose() * XB + c.S;
+  const Eigen::MatrixXd F = (care ? XB : Eigen::MatrixXd(c.A.transpose() * XB)) + c.S;
   Eigen::LLT<Eigen::MatrixXd> m_llt(M);
   if (m_llt.info() != Eigen::Success) {
     out.status = RiccatiStatus::kNumericalFailure;
@@ -561,20 +612,22 @@ SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, i
                   std::to_string(schur.info);
     return out;
   }
-  double radius = 0.0;
+  double worst = care ? -std::numeric_limits<double>::infinity() : 0.0;
   for (Eigen::Index i = 0; i < n; ++i)
-    radius = std::max(radius, std::abs(std::complex<double>(schur.wr(i), schur.wi(i))));
-  if (!(radius < 1.0)) {
+    worst = care ? std::max(worst, schur.wr(i))
+                 : std::max(worst, std::abs(std::complex<double>(schur.wr(i), schur.wi(i))));
+  if (!(care ? worst < 0.0 : worst < 1.0)) {
     std::ostringstream os;
     os.precision(3);
-    os << "the doubling's X does not stabilise: max |lambda| of the closed loop = " << radius;
+    os << "the doubling's X does not stabilise: " << (care ? "max Re(lambda)" : "max |lambda|")
+       << " of the closed loop = " << worst;
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = os.str();
     return out;
   }
   out.X = X;
   out.rcond = 1.0;
-  out.chord.discrete = true;
+  out.chord.discrete = !care;
   out.chord.orthogonal = true;
   out.chord.U1 = std::move(schur.U);
   out.chord.Lambda = std::move(schur.T);

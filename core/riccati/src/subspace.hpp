@@ -55,6 +55,7 @@ struct SubspaceResult {
   Eigen::MatrixXd X;               // in the coordinates of the coefficients passed in
   double rcond = 0.0;              // of E U1 (1 for the doubling, whose basis is [I; X])
   int doubling_steps = 0;          // doubling route only
+  double cayley_shift = 0.0;       // doubling route, CARE: the Cayley transform's gamma
   ChordFactor chord;
 };
 
@@ -65,15 +66,17 @@ SubspaceResult HamiltonianSubspace(const Coefficients& c, double boundary_factor
 SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double boundary_factor,
                               double singular_rcond, bool cayley);
 
-// Doubling route (DARE, E = I): whether the structure-preserving doubling applies, that is
+// Doubling route (E = I): whether the structure-preserving doubling applies, that is
 // R positive definite with rcond(R) >= rcond_threshold and Q - S R^-1 S' positive
 // semidefinite (then every iterate's I + G H is nonsingular). `why` says what fails.
 bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string* why);
 // X from the structure-preserving doubling algorithm on the symplectic pencil in standard
 // form (Chu, Fan, Lin & Wang, Int. J. Control 77, 2004; Lin & Xu, SIAM J. Matrix Anal. Appl.
-// 28, 2006), and the real Schur form of its closed loop for refinement and the condition
-// estimate. kNumericalFailure when it does not apply, does not converge within max_steps
-// (eigenvalues on or near the unit circle) or leaves an unstable closed loop.
-SubspaceResult DoublingSubspace(const Coefficients& c, double rcond_threshold, int max_steps);
+// 28, 2006), for the CARE on the Cayley transform of its Hamiltonian (Chu, Fan & Lin, Linear
+// Algebra Appl. 396, 2005), and the real Schur form of its closed loop for refinement and the
+// condition estimate. kNumericalFailure when it does not apply, does not converge within
+// max_steps (eigenvalues on or near the stability boundary) or leaves an unstable closed loop.
+SubspaceResult DoublingSubspace(Equation equation, const Coefficients& c, double rcond_threshold,
+                                int max_steps);
 
 }  // namespace galata::riccati::detail

@@ -1,6 +1,7 @@
 #include "galata/riccati/care.hpp"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -42,6 +43,13 @@ TEST_P(CareRoutes, ScalarEquationMatchesTheClosedForm) {
   for (const auto& [a, b, q, r] : {std::tuple{1.0, 2.0, 3.0, 0.5}, std::tuple{-4.0, 1.0, 1.0, 1.0},
                                    std::tuple{0.0, 1e-3, 1.0, 1.0}, std::tuple{10.0, 5.0, 0.0, 2.0}}) {
     const RiccatiResult res = SolveCare(M1(a), M1(b), M1(q), M1(r), With(GetParam()));
+    if (GetParam() == RiccatiMethod::kDoubling && q == 0.0) {
+      // The doubling starts from H0 = 0 when Q = 0 and stays at X = 0, which does not
+      // stabilise the unobservable unstable mode: it refuses (kAuto falls back).
+      EXPECT_EQ(res.status, RiccatiStatus::kNumericalFailure) << res.message;
+      EXPECT_NE(res.message.find("does not stabilise"), std::string::npos) << res.message;
+      continue;
+    }
     ASSERT_TRUE(res.solved()) << res.message;
     const double x = (a + std::sqrt(a * a + b * b * q / r)) * r / (b * b);
     // Forward error within the first-order bound condition * eps (times a safety of 10).
@@ -82,18 +90,21 @@ TEST_P(CareRoutes, CrossTermEqualsTheEquivalentProblemWithoutIt) {
 
 INSTANTIATE_TEST_SUITE_P(Routes, CareRoutes,
                          ::testing::Values(RiccatiMethod::kAuto, RiccatiMethod::kHamiltonianSchur,
-                                           RiccatiMethod::kExtendedPencil),
+                                           RiccatiMethod::kExtendedPencil,
+                                           RiccatiMethod::kDoubling),
                          [](const auto& info) {
                            switch (info.param) {
                              case RiccatiMethod::kHamiltonianSchur: return std::string("Hamiltonian");
                              case RiccatiMethod::kExtendedPencil: return std::string("Pencil");
+                             case RiccatiMethod::kDoubling: return std::string("Doubling");
                              default: return std::string("Auto");
                            }
                          });
 
 TEST(Care, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfThree) {
   const Plant p;
-  for (auto method : {RiccatiMethod::kHamiltonianSchur, RiccatiMethod::kExtendedPencil}) {
+  for (auto method :
+       {RiccatiMethod::kHamiltonianSchur, RiccatiMethod::kExtendedPencil, RiccatiMethod::kDoubling}) {
     const RiccatiResult r = SolveCare(p.A, p.B, p.Q, p.R, p.S, With(method));
     ASSERT_TRUE(r.solved()) << r.message;
     SCOPED_TRACE(ToString(method));
@@ -198,6 +209,35 @@ TEST(Care, NewtonRefinementImprovesAnIllConditionedSolution) {
   EXPECT_LT(refined.normalized_residual, 1e-3 * unrefined.normalized_residual);
   for (std::size_t k = 1; k < refined.residual_history.size(); ++k)
     EXPECT_LT(refined.residual_history[k], refined.residual_history[k - 1]);
+  // From 20 states kAuto tries the doubling first; here its X stays at 6e-11, above the 1e-13
+  // a doubling's answer must meet, and the Hamiltonian Schur form replaces it.
+  EXPECT_TRUE(refined.fallback_used) << refined.method;
+  EXPECT_EQ(refined.fallback_from, RiccatiMethod::kDoubling);
+  EXPECT_EQ(refined.method_used, RiccatiMethod::kHamiltonianSchur);
+}
+
+// A dense CARE with uniform entries from std::mt19937 (whose sequence the standard fixes):
+// below 20 states the automatic route is the Hamiltonian Schur form, from 20 on the
+// Cayley-transformed doubling, verified to the same accuracy.
+TEST(Care, AutomaticRouteFollowsTheMeasuredCrossover) {
+  for (const int n : {10, 19, 20, 40}) {
+    const int m = std::max(2, n / 10);
+    std::mt19937 gen(20261216);
+    auto uniform = [&] { return static_cast<double>(gen()) / 4294967296.0 - 0.5; };
+    MatrixXd A(n, n), B(n, m);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) A(i, j) = uniform();
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < n; ++i) B(i, j) = uniform();
+    const RiccatiResult r = SolveCare(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
+    SCOPED_TRACE("n = " + std::to_string(n));
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_FALSE(r.fallback_used) << r.method;
+    EXPECT_EQ(r.method_used, n < 20 ? RiccatiMethod::kHamiltonianSchur : RiccatiMethod::kDoubling)
+        << r.method;
+    EXPECT_EQ(r.doubling_steps > 0, n >= 20);
+    EXPECT_LT(r.normalized_residual, 1e-14);
+  }
 }
 
 TEST(Care, ExplicitHamiltonianRouteWithADescriptorThrows) {
@@ -207,7 +247,8 @@ TEST(Care, ExplicitHamiltonianRouteWithADescriptorThrows) {
                std::invalid_argument);
   EXPECT_THROW(SolveCare(p.A, p.B, p.Q, p.R, With(RiccatiMethod::kCayleySchur)),
                std::invalid_argument);
-  EXPECT_THROW(SolveCare(p.A, p.B, p.Q, p.R, With(RiccatiMethod::kDoubling)),
+  EXPECT_THROW(SolveCare(p.A, p.B, p.Q, p.R, MatrixXd(), MatrixXd::Identity(4, 4),
+                         With(RiccatiMethod::kDoubling)),
                std::invalid_argument);
 }
 

@@ -199,9 +199,11 @@ TEST(Dare, DoublingThatCannotConvergeFallsBackAndTheModeIsDiagnosed) {
   EXPECT_TRUE(r.fallback_used);
   EXPECT_EQ(r.fallback_from, RiccatiMethod::kDoubling);
   EXPECT_NE(r.method.find("did not converge in 30 steps"), std::string::npos) << r.method;
-  // Chosen explicitly, the doubling refuses by itself.
+  // Chosen explicitly, the doubling refuses by itself, without a diagnosis of its own (a
+  // slow doubling is no proof of a mode on the boundary: CAREX 2.8 has a solution).
   const RiccatiResult alone = SolveDare(d.A, d.B, d.Q, d.R, With(RiccatiMethod::kDoubling));
-  EXPECT_EQ(alone.status, RiccatiStatus::kNotStabilisable) << alone.message;
+  EXPECT_EQ(alone.status, RiccatiStatus::kNumericalFailure) << alone.message;
+  EXPECT_NE(alone.message.find("did not converge in 30 steps"), std::string::npos) << alone.message;
   EXPECT_FALSE(alone.solution.has_value());
 }
 

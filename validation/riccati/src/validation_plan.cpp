@@ -7,7 +7,8 @@ namespace galata::riccati {
 
 std::vector<RiccatiMethod> ValidationRoutes(Collection collection) {
   if (collection == Collection::kCarex)
-    return {RiccatiMethod::kAuto, RiccatiMethod::kHamiltonianSchur, RiccatiMethod::kExtendedPencil};
+    return {RiccatiMethod::kAuto, RiccatiMethod::kHamiltonianSchur, RiccatiMethod::kExtendedPencil,
+            RiccatiMethod::kDoubling};
   return {RiccatiMethod::kAuto, RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil,
           RiccatiMethod::kDoubling};
 }
@@ -53,9 +54,23 @@ bool KnownRouteLimitation(const BenchmarkExample& example, RiccatiMethod route) 
   if (route == RiccatiMethod::kHamiltonianSchur) return id == "CAREX_2_4_epsilon_1e_08";
   if (route == RiccatiMethod::kCayleySchur)
     return id == "DAREX_1_7" || id == "DAREX_4_1_r_1_n_200" || id == "DAREX_4_1_r_1e_06_n_100";
-  if (route == RiccatiMethod::kDoubling)  // outside its domain: R not positive definite ...
-    return id == "DAREX_1_1" || id == "DAREX_1_2" || id == "DAREX_1_4" ||
-           id == "DAREX_1_9" || id == "DAREX_1_11";  // ... or Q - S R^-1 S' indefinite
+  if (route == RiccatiMethod::kDoubling) {
+    static const char* const refused[] = {
+        // outside its domain: R not positive definite, Q - S R^-1 S' indefinite, R ill
+        // conditioned
+        "DAREX_1_1", "DAREX_1_2", "DAREX_1_4", "CAREX_1_3", "CAREX_1_4",
+        "CAREX_2_5_epsilon_0_default", "CAREX_2_5_epsilon_1e_06", "CAREX_2_5_epsilon_1",
+        "CAREX_2_2_epsilon_1e_08_default", "CAREX_2_2_epsilon_1e_12",
+        // an eigenvalue on the axis (no solution): non-finite iterates, no classification
+        "CAREX_2_1_epsilon_0",
+        // no convergence in 30 steps
+        "CAREX_2_8_epsilon_1e_06_default", "CAREX_2_8_epsilon_1e_05",
+        // a closed loop that is not stable, or a residual above 1e-13
+        "CAREX_2_6_epsilon_1e_07_default", "CAREX_2_6_epsilon_1e_09",
+        "CAREX_4_1_q_1_r_1_n_21_default", "CAREX_4_1_q_1_r_1_n_25"};
+    for (const char* r : refused)
+      if (id == r) return true;
+  }
   return false;
 }
 

@@ -34,6 +34,13 @@ TEST(CarexValidationRoutes, HamiltonianSchurAndPencilQzAgreeWithinTheirForwardEr
   }
 }
 
+TEST(CarexValidationRoutes, DoublingAndHamiltonianSchurAgreeWithinTheirForwardErrors) {
+  for (const BenchmarkExample& e : CarexValidationSet()) {
+    if (e.n() > 200) continue;  // as above
+    testing::CheckRoutesAgree(e, RiccatiMethod::kDoubling, RiccatiMethod::kHamiltonianSchur);
+  }
+}
+
 TEST(CarexValidation, Example22ResidualIsAtTheFloorOfDoublePrecision) {
   // R = [1+e 1; 1 1] with e = 1e-8 has condition 4e8. Evaluated in double the residual of any
   // X near the solution is rounding (about 1e-9); in long double it is resolved. Moving X by

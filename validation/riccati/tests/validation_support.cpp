@@ -48,7 +48,7 @@ bool IsRefusal(RiccatiStatus s) {
   return s == RiccatiStatus::kEigenvaluesOnBoundary || s == RiccatiStatus::kNotStabilisable ||
          s == RiccatiStatus::kNotDetectable || s == RiccatiStatus::kNoStabilisingSolution ||
          s == RiccatiStatus::kSingularR || s == RiccatiStatus::kIndefiniteR ||
-         s == RiccatiStatus::kNumericalFailure;
+         s == RiccatiStatus::kNumericalFailure || s == RiccatiStatus::kResidualTooLarge;
 }
 
 }  // namespace
