@@ -29,9 +29,10 @@ nlohmann::json Eigenvalues(const Eigen::VectorXcd& v) {
 }
 
 riccati::RiccatiResult SolveProblem(const RiccatiProblemFile& p) {
-  const Eigen::MatrixXd s = p.S.size() ? p.S : Eigen::MatrixXd::Zero(p.A.rows(), p.B.cols());
-  const Eigen::MatrixXd e = p.E.size() ? p.E : Eigen::MatrixXd::Identity(p.A.rows(), p.A.cols());
-  return p.discrete ? riccati::SolveDare(p.A, p.B, p.Q, p.R, s, e) : riccati::SolveCare(p.A, p.B, p.Q, p.R, s, e);
+  // Absent S and E stay empty (zero and identity): an explicit E = I would make every solve a
+  // descriptor problem and rule out the faster routes.
+  return p.discrete ? riccati::SolveDare(p.A, p.B, p.Q, p.R, p.S, p.E)
+                    : riccati::SolveCare(p.A, p.B, p.Q, p.R, p.S, p.E);
 }
 
 nlohmann::json Evidence(const riccati::RiccatiResult& r) {

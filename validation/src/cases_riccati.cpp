@@ -146,13 +146,15 @@ std::vector<Case> RiccatiCases() {
     c.status = Status::kValidated;
     c.summary =
         "The scalar CARE 2ax - b^2 x^2 / r + q = 0 and the scalar DARE have stabilising roots in closed "
-        "form; every route (Hamiltonian Schur, Cayley-transformed Schur, extended pencil QZ and the "
-        "automatic choice) reproduces them to a few times condition x eps, with the closed-loop pole "
+        "form; every route (Hamiltonian Schur, Cayley-transformed Schur, extended pencil QZ, the "
+        "structure-preserving doubling and the automatic choice) reproduces them to a few times condition x eps, with the closed-loop pole "
         "a - bK. Cross terms S give the same X as the equivalent problem without them, a descriptor E the "
         "same X as the standard problem. Lqr/DLqr return K, X and the closed-loop poles.";
     c.tests = Concat(
-        Concat(RouteInstances("Routes/CareRoutes.ScalarEquationMatchesTheClosedForm", {"Auto", "Hamiltonian", "Pencil"}),
-               RouteInstances("Routes/DareRoutes.ScalarEquationMatchesTheClosedForm", {"Auto", "Cayley", "Pencil"})),
+        Concat(RouteInstances("Routes/CareRoutes.ScalarEquationMatchesTheClosedForm",
+                              {"Auto", "Hamiltonian", "Pencil", "Doubling"}),
+               RouteInstances("Routes/DareRoutes.ScalarEquationMatchesTheClosedForm",
+                              {"Auto", "Cayley", "Pencil", "Doubling"})),
         {"Care.DescriptorEqualsTheEquivalentStandardProblem", "Dare.DescriptorEqualsTheEquivalentStandardProblem",
          "Lqr.DoubleIntegratorMatchesTheClosedForm", "Lqr.ClosedLoopPolesAreTheEigenvaluesOfAMinusBK",
          "DLqr.ScalarMatchesTheClosedForm"});
@@ -195,8 +197,10 @@ std::vector<Case> RiccatiCases() {
     c.summary =
         "All 21 CAREX examples are generated from their definitions (the six that read data use the "
         "project's own data files), at the default parameters, at the extreme parameters the note "
-        "discusses, and the scalable ones at several sizes, and each is solved on three routes "
-        "(automatic, Hamiltonian Schur, extended pencil QZ). Each solution is checked for its normalized "
+        "discusses, and the scalable ones at several sizes, and each is solved on four routes "
+        "(automatic, Hamiltonian Schur, extended pencil QZ, structure-preserving doubling; the doubling "
+        "refuses the examples outside its domain or beyond its accuracy, and the automatic route then "
+        "falls back to the direct ones). Each solution is checked for its normalized "
         "residual (gate 1e-13), its closed-loop stability and, where the note gives one, its error against "
         "the closed form; examples without a stabilising solution (2.5: Hamiltonian eigenvalues on the "
         "axis) or whose solution is below double precision (2.8 at epsilon = 1e-8, closed-loop margin "
@@ -208,6 +212,7 @@ std::vector<Case> RiccatiCases() {
         "evaluation reports 6e-10 for the same X.";
     c.tests = Concat(ric::ValidationTestNames(ric::Collection::kCarex),
                      {"CarexValidationRoutes.HamiltonianSchurAndPencilQzAgreeWithinTheirForwardErrors",
+                      "CarexValidationRoutes.DoublingAndHamiltonianSchurAgreeWithinTheirForwardErrors",
                       "CarexValidation.Example22ResidualIsAtTheFloorOfDoublePrecision",
                       "CarexValidation.Example28MarginIsHalfEpsilonSquared",
                       "CarexValidation.Example41ConditionGrowsGeometricallyWithTheChainLength",
@@ -229,13 +234,15 @@ std::vector<Case> RiccatiCases() {
     c.status = Status::kValidated;
     c.summary =
         "All 19 DAREX examples are generated from their definitions (seven read the project's own data "
-        "files), at default and extreme parameters and several sizes, and solved on three routes "
-        "(automatic, Cayley-transformed Hamiltonian Schur, extended pencil QZ), with the same checks as "
-        "CAREX. DAREX 1.4: the closed-form X printed with BB02AD has X(3,3) = 0, which leaves a residual "
+        "files), at default and extreme parameters and several sizes, and solved on four routes "
+        "(automatic, Cayley-transformed Hamiltonian Schur, extended pencil QZ, structure-preserving "
+        "doubling), with the same checks as CAREX. The doubling also resolves DAREX 2.5 at tau = 1e10, "
+        "which the direct routes refuse: its closed-loop margin matches sqrt(5)/tau. DAREX 1.4: the closed-form X printed with BB02AD has X(3,3) = 0, which leaves a residual "
         "entry of -9.9 (a test computes it); the corrected X(3,3) = -9.9 satisfies the equation exactly "
         "and is the reference here.";
     c.tests = Concat(ric::ValidationTestNames(ric::Collection::kDarex),
                      {"DarexValidationRoutes.CayleySchurAndPencilQzAgreeWithinTheirForwardErrors",
+                      "DarexValidationRoutes.DoublingAndPencilQzAgreeWithinTheirForwardErrors",
                       "DarexValidation.Example14IsSolvedWithTheCorrectedEntry",
                       "DarexValidation.Example25MarginIsSqrtFiveOverTau",
                       "DarexDefinition.ExamplesHaveTheDimensionsOfBb02ad",

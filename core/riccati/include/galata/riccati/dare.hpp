@@ -3,8 +3,11 @@
 //   A'XA - E'XE - (A'XB + S) (R + B'XB)^-1 (B'XA + S') + Q = 0,
 // with the pencil (A - BK, E) stable (inside the unit circle), K = (R + B'XB)^-1 (B'XA + S').
 // R may be singular as long as R + B'XB is not. Method: QZ of the extended symplectic pencil
-// compressed to 2n (Van Dooren, SIAM J. Sci. Stat. Comput. 2, 1981), then Newton refinement
-// (Hewer, IEEE TAC 16, 1971). Accepted only after the residual and stability checks.
+// compressed to 2n (Van Dooren, SIAM J. Sci. Stat. Comput. 2, 1981) or the Schur form of its
+// Cayley transform, then Newton refinement (Hewer, IEEE TAC 16, 1971). From 20 states kAuto
+// first tries the structure-preserving doubling (Chu, Fan, Lin & Wang, Int. J. Control 77,
+// 2004; RiccatiMethod::kDoubling) when R is positive definite. Accepted only after the
+// residual and stability checks.
 #include <Eigen/Core>
 
 #include "galata/riccati/options.hpp"

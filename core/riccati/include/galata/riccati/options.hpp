@@ -5,11 +5,12 @@
 namespace galata::riccati {
 
 enum class RiccatiMethod {
-  // CARE: Hamiltonian Schur when E = I and R is well conditioned. DARE: from n = 20 on the
-  // doubling when it applies (below); otherwise the Cayley-transformed Schur form when E = I
-  // and n >= 55 (below that, QZ of the reversed pencil, whose stable half needs no
-  // reordering, is faster). Any answer is verified, and when it fails (or the route refuses)
-  // the pencil QZ is run and reported instead. Otherwise the pencil QZ.
+  // From n = 20 on, the doubling when it applies (below); otherwise (and after a doubling
+  // that refuses or stays above a normalized residual of 1e-13): CARE, Hamiltonian Schur when
+  // E = I and R is well conditioned; DARE, the Cayley-transformed Schur form when E = I and
+  // n >= 55 (below that, QZ of the reversed pencil, whose stable half needs no reordering, is
+  // faster). Any answer is verified, and when it fails (or the route refuses) the pencil QZ
+  // is run and reported instead. Otherwise the pencil QZ.
   kAuto,
   kHamiltonianSchur,  // ordered real Schur form of the 2n Hamiltonian matrix (CARE, E = I only)
   kCayleySchur,       // DARE only: ordered real Schur form of the Cayley transform
@@ -18,14 +19,16 @@ enum class RiccatiMethod {
                       // slower below; unreliable on strongly
                       // non-normal ones (its boundary test then refuses and kAuto falls back)
   kExtendedPencil,    // QZ of the (2n+m) extended pencil compressed to 2n (never forms R^-1)
-  kDoubling,          // DARE only, E = I: the structure-preserving doubling algorithm on the
-                      // symplectic pencil in standard form (Chu, Fan, Lin & Wang 2004), then
-                      // the real Schur form of the closed loop for refinement and the
-                      // condition estimate. Needs R positive definite (rcond above
+  kDoubling,          // E = I: the structure-preserving doubling algorithm on the symplectic
+                      // pencil in standard form (DARE: Chu, Fan, Lin & Wang 2004; CARE: of the
+                      // Hamiltonian's Cayley transform, Chu, Fan & Lin 2005), then the real
+                      // Schur form of the closed loop for refinement and the condition
+                      // estimate. Needs R positive definite (rcond above
                       // pencil_rcond_threshold) and Q - S R^-1 S' semidefinite, and refuses
-                      // (kNumericalFailure) without them, or when it has not converged in 30
-                      // steps (eigenvalues within about 1e-8 of the unit circle, which the QZ
-                      // route classifies)
+                      // (kNumericalFailure) without them, when it has not converged in 30
+                      // steps (eigenvalues within about 1e-8 of the boundary, which the
+                      // direct routes classify) or when its X does not stabilise; an answer
+                      // above a normalized residual of 1e-13 is kResidualTooLarge
 };
 const char* ToString(RiccatiMethod method);
 
