@@ -5,7 +5,7 @@
 //   BM_CarexSprings/<l>       CAREX 4.3 (coupled springs, dashpots and masses, n = 2l) at n = 20, 100
 //   BM_DareRandom/<n>/<v>     a dense DARE: A with spectral radius 1.2, m = n / 10, Q = I, R = I
 //   BM_DarexShift/<n>         DAREX 4.1 (shift structure) at n = 100
-// From 20 states the automatic route of both equations is the structure-preserving doubling
+// From 20 to 200 states the automatic route of both equations is the structure-preserving doubling
 // (label "structure-preserving doubling"), with the direct routes as fallback.
 // Counters: normalized_residual (the answer's evidence), refinement_steps, condition_estimate
 // (NaN when not estimated), and the method in

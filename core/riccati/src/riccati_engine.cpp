@@ -145,6 +145,11 @@ constexpr Eigen::Index kDareCayleyMinStates = 55;
 // 7 to 10 steps). Below, every route costs well under a millisecond and the direct routes,
 // which classify each eigenvalue against its perturbation radius, stay.
 constexpr Eigen::Index kDoublingMinStates = 20;
+// ... and up to this many: a step costs about 15 n^3 flops against the direct routes' ~200 n^3
+// once, so a doubling that needs many steps loses at scale (CAREX 4.4, n = 421: 27 steps and
+// 4.0 s against the Hamiltonian Schur form's 2.8 s). Up to 200 the measured cases need 5 to
+// 14 steps (DAREX 4.1 at n = 200: 9).
+constexpr Eigen::Index kDoublingMaxStates = 200;
 // The doubling squares the closed loop's spectral radius rho at every step: 30 steps resolve
 // 1 - rho down to about 1e-8; closer to the unit circle the QZ route decides.
 constexpr int kMaxDoublingSteps = 30;
@@ -528,12 +533,14 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
   const bool automatic = method == RiccatiMethod::kAuto;
   const Scaling scaling = options.scale ? ComputeScaling(c) : IdentityScaling(n, c.B.cols());
   const Coefficients s = scaling.Apply(c);
-  // The doubling is the fastest from kDoublingMinStates on; below, the Schur routes, except
-  // for the DARE below kDareCayleyMinStates states, where the reversed pencil QZ is; their answers are verified like any other, and a failed one is replaced by
-  // the pencil QZ below. (The CARE's QZ route would have to
-  // reorder as much as its Hamiltonian Schur form, and is slower at every size.)
+  // The doubling is the fastest from kDoublingMinStates to kDoublingMaxStates states; else
+  // the Schur routes, except for the DARE below kDareCayleyMinStates states, where the
+  // reversed pencil QZ is. Their answers are verified like any other, and a failed one is
+  // replaced below. (The CARE's QZ route would have to reorder as much as its Hamiltonian
+  // Schur form, and is slower at every size.)
   if (automatic) {
-    if (n >= kDoublingMinStates && DoublingApplies(s, options.pencil_rcond_threshold, nullptr))
+    if (n >= kDoublingMinStates && n <= kDoublingMaxStates &&
+        DoublingApplies(s, options.pencil_rcond_threshold, nullptr))
       method = RiccatiMethod::kDoubling;
     else if (care)
       method = (!c.has_e && r_rcond >= options.pencil_rcond_threshold) ? RiccatiMethod::kHamiltonianSchur

@@ -449,8 +449,10 @@ namespace {
 //   A_g = A - gamma I,  W = A_g + G A_g^-T H,
 //   A0 = I + 2 gamma W^-1,  G0 = 2 gamma A_g^-1 G W^-T,  H0 = 2 gamma W^-T H A_g^-1.
 // The closed loop's eigenvalue lambda becomes (lambda + gamma)/(lambda - gamma), whose
-// magnitude the doubling squares: gamma is the geometric mean of the Hamiltonian's eigenvalue
-// magnitudes, |det|^(1/2n) from its LU, which balances the two ends of the spectrum.
+// magnitude the doubling squares. For a real spectrum in [-hi, -lo] the largest of those
+// magnitudes is smallest at gamma = sqrt(lo hi); hi and lo are estimated by eight steps of the
+// power method on the Hamiltonian and on its inverse (the growth of the last four), which is
+// all the accuracy a choice of gamma needs.
 bool CayleyStart(Eigen::MatrixXd& A, Eigen::MatrixXd& G, Eigen::MatrixXd& H, double& gamma,
                  SubspaceResult& out) {
   const Eigen::Index n = A.rows();
@@ -462,11 +464,29 @@ bool CayleyStart(Eigen::MatrixXd& A, Eigen::MatrixXd& G, Eigen::MatrixXd& H, dou
   Eigen::MatrixXd Ham(2 * n, 2 * n);
   Ham << A, -G, -H, -A.transpose();
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu_h(Ham);
-  double log_det = 0.0;
-  for (Eigen::Index i = 0; i < 2 * n; ++i) log_det += std::log(std::abs(lu_h.matrixLU()(i, i)));
-  gamma = std::exp(log_det / static_cast<double>(2 * n));
-  if (!(gamma > 0.0) || !std::isfinite(gamma))
+  if (!(lu_h.matrixLU().diagonal().cwiseAbs().minCoeff() > 0.0))
     return fail("the Hamiltonian is singular (an eigenvalue at 0)");
+  // The spectral radius from the growth of a fixed start vector (no eigenvector of a real
+  // Hamiltonian is orthogonal to all of it in practice; a poor start only costs steps).
+  auto radius = [&](const auto& apply) {
+    Eigen::VectorXd v(2 * n);
+    for (Eigen::Index i = 0; i < 2 * n; ++i) v(i) = 1.0 + 0.5 * std::sin(static_cast<double>(i + 1));
+    v.normalize();
+    double log_growth = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::VectorXd w = apply(v);
+      const double norm = w.norm();
+      if (!(norm > 0.0) || !std::isfinite(norm)) return std::numeric_limits<double>::quiet_NaN();
+      if (k >= 4) log_growth += std::log(norm);
+      v = w / norm;
+    }
+    return std::exp(log_growth / 4.0);
+  };
+  const double hi = radius([&](const Eigen::VectorXd& v) { return Eigen::VectorXd(Ham * v); });
+  const double inverse = radius([&](const Eigen::VectorXd& v) { return Eigen::VectorXd(lu_h.solve(v)); });
+  gamma = std::sqrt(hi / inverse);
+  if (!(gamma > 0.0) || !std::isfinite(gamma))
+    return fail("no Cayley shift: the Hamiltonian's spectral radius estimates are not finite");
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd Ag = A - gamma * I;
   if (!(ReciprocalCondition(Ag) >= 1e-8)) return fail("A - gamma I is ill conditioned");
@@ -572,9 +592,13 @@ SubspaceResult DoublingSubspace(Equation equation, const Coefficients& c, double
     }
     const double h = H.norm(), previous = change;
     change = h > 0.0 ? dH.norm() / h : dH.norm();
-    // Converged at the rounding level, or once the convergence is visibly quadratic below
-    // 1e-8: the error left is then about the next step's change, change^2.
-    if (change <= kEps || (change <= 1e-8 && change <= previous * std::sqrt(previous))) {
+    // Converged at the rounding level, once the convergence is visibly quadratic below 1e-8
+    // (the error left is then about the next step's change, change^2), or once the change
+    // stagnates below 1e-10: rounding in the update, not the iteration, sets it there (CAREX
+    // 4.4, condition 1e13: 2e-12, 3e-12, 3e-12). Near the boundary the change halves a step
+    // instead. Refinement and the 1e-13 gate judge the result.
+    if (change <= kEps || (change <= 1e-8 && change <= previous * std::sqrt(previous)) ||
+        (change <= 1e-10 && change >= 0.9 * previous)) {
       converged = true;
       break;
     }

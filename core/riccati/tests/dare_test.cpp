@@ -140,9 +140,10 @@ DenseDare MakeDenseDare(int n, int m, int uncontrollable = 0) {
   return d;
 }
 
-// Below 20 states the automatic route is the reversed pencil QZ; from 20 on the doubling
-// where it applies; where it does not (here R singular), the Cayley-transformed Schur form
-// from 55 states and the pencil QZ below. All verified to the same accuracy.
+// Below 20 states the automatic route is the reversed pencil QZ; from 20 to 200 the doubling
+// where it applies; above 200, or where it does not apply (here R singular), the
+// Cayley-transformed Schur form from 55 states and the pencil QZ below. All verified to the
+// same accuracy.
 TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossovers) {
   struct Case {
     int n;
@@ -153,6 +154,7 @@ TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossovers) {
                         Case{19, false, RiccatiMethod::kExtendedPencil},
                         Case{20, false, RiccatiMethod::kDoubling},
                         Case{60, false, RiccatiMethod::kDoubling},
+                        Case{201, false, RiccatiMethod::kCayleySchur},
                         Case{30, true, RiccatiMethod::kExtendedPencil},
                         Case{60, true, RiccatiMethod::kCayleySchur}}) {
     const int m = std::max(2, k.n / 10);

@@ -66,8 +66,8 @@ bool KnownRouteLimitation(const BenchmarkExample& example, RiccatiMethod route) 
         // no convergence in 30 steps
         "CAREX_2_8_epsilon_1e_06_default", "CAREX_2_8_epsilon_1e_05",
         // a closed loop that is not stable, or a residual above 1e-13
-        "CAREX_2_6_epsilon_1e_07_default", "CAREX_2_6_epsilon_1e_09",
-        "CAREX_4_1_q_1_r_1_n_21_default", "CAREX_4_1_q_1_r_1_n_25"};
+        "CAREX_2_4_epsilon_1e_08", "CAREX_2_6_epsilon_1e_09", "CAREX_4_1_q_1_r_1_n_21_default",
+        "CAREX_4_1_q_1_r_1_n_25"};
     for (const char* r : refused)
       if (id == r) return true;
   }

@@ -5,7 +5,7 @@
 namespace galata::riccati {
 
 enum class RiccatiMethod {
-  // From n = 20 on, the doubling when it applies (below); otherwise (and after a doubling
+  // For 20 <= n <= 200, the doubling when it applies (below); otherwise (and after a doubling
   // that refuses or stays above a normalized residual of 1e-13): CARE, Hamiltonian Schur when
   // E = I and R is well conditioned; DARE, the Cayley-transformed Schur form when E = I and
   // n >= 55 (below that, QZ of the reversed pencil, whose stable half needs no reordering, is

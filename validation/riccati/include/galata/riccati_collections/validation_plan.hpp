@@ -33,9 +33,9 @@ double ResidualGate(const BenchmarkExample& example);
 // and the doubling: outside its domain (R not positive definite: DAREX 1.1, 1.2, 1.4;
 // Q - S R^-1 S' indefinite: CAREX 1.3, 1.4, 2.5; R ill conditioned: CAREX 2.2 at epsilon <=
 // 1e-8), on CAREX 2.1 at epsilon = 0 (an eigenvalue on the axis, refused unclassified), on
-// CAREX 2.8 (no convergence in 30 steps), and on CAREX 2.6 and 4.1 at n >= 21 (an X that does
-// not stabilise, or one above the 1e-13 the doubling's answers must meet). kAuto falls back
-// to the direct routes on all of them.
+// CAREX 2.8 (no convergence in 30 steps), and on CAREX 2.4 at epsilon = 1e-8, 2.6 at epsilon =
+// 1e9 and 4.1 at n >= 21 (an X that does not stabilise, or one above the 1e-13 the doubling's
+// answers must meet). kAuto falls back to the direct routes on all of them.
 bool KnownRouteLimitation(const BenchmarkExample& example, RiccatiMethod route);
 
 // The outcome an explicit route must reach: the example's own, except where a route resolves
