@@ -53,6 +53,23 @@ struct Classified {
   bool finite;
 };
 
+// The cross term eliminated through the Cholesky factor L of R (positive definite):
+// A^ = A - B R^-1 S', G = B R^-1 B' = W'W with W = L^-1 B', Q^ = Q - S R^-1 S' (not
+// symmetrized). Shared by the Hamiltonian matrix and the doubling's standard form.
+struct WithoutCrossTerm {
+  Eigen::MatrixXd A, G, Q;
+};
+WithoutCrossTerm EliminateCrossTerm(const Coefficients& c, const Eigen::LLT<Eigen::MatrixXd>& llt) {
+  const Eigen::MatrixXd Wt = llt.matrixL().solve(c.B.transpose());  // L^-1 B'
+  WithoutCrossTerm out{c.A, Wt.transpose() * Wt, c.Q};
+  if (c.has_s) {
+    const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
+    out.A -= Wt.transpose() * V;
+    out.Q -= V.transpose() * V;
+  }
+  return out;
+}
+
 Classified Classify(std::complex<double> lambda, bool finite, bool discrete) {
   if (!finite) return {std::numeric_limits<double>::infinity(), false, false};
   if (discrete) return {std::abs(std::abs(lambda) - 1.0), std::abs(lambda) < 1.0, true};
@@ -252,19 +269,12 @@ SubspaceResult HamiltonianSubspace(const Coefficients& c, double boundary_factor
   const Eigen::Index n = c.A.rows();
   // H = [A^ -G; -Q^ -A^'] with G = B R^-1 B', A^ = A - B R^-1 S', Q^ = Q - S R^-1 S',
   // through the Cholesky factor of R (positive definite: checked by the caller).
-  Eigen::LLT<Eigen::MatrixXd> llt(c.R);
-  const Eigen::MatrixXd Wt = llt.matrixL().solve(c.B.transpose());  // L^-1 B'
-  Eigen::MatrixXd Ahat = c.A, Qhat = c.Q;
-  if (c.has_s) {
-    const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
-    Ahat -= Wt.transpose() * V;
-    Qhat -= V.transpose() * V;
-  }
+  const WithoutCrossTerm w = EliminateCrossTerm(c, Eigen::LLT<Eigen::MatrixXd>(c.R));
   Eigen::MatrixXd H(2 * n, 2 * n);
-  H.topLeftCorner(n, n) = Ahat;
-  H.topRightCorner(n, n) = -(Wt.transpose() * Wt);
-  H.bottomLeftCorner(n, n) = -0.5 * (Qhat + Qhat.transpose());
-  H.bottomRightCorner(n, n) = -Ahat.transpose();
+  H.topLeftCorner(n, n) = w.A;
+  H.topRightCorner(n, n) = -w.G;
+  H.bottomLeftCorner(n, n) = -0.5 * (w.Q + w.Q.transpose());
+  H.bottomRightCorner(n, n) = -w.A.transpose();
   RealSchur schur;
   if (!OrderedStableSchur(H, n, boundary_factor, "Hamiltonian", schur, out)) return out;
   out.chord.Lambda = schur.T.topLeftCorner(n, n);
@@ -522,11 +532,7 @@ bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string*
     os << "R is ill conditioned (rcond " << r_rcond << ", below " << rcond_threshold << ")";
     return refuse(os.str());
   }
-  Eigen::MatrixXd Qhat = c.Q;
-  if (c.has_s) {
-    const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
-    Qhat -= V.transpose() * V;
-  }
+  Eigen::MatrixXd Qhat = EliminateCrossTerm(c, llt).Q;
   // Semidefinite up to rounding: Cholesky succeeds after a shift of 100 n eps ||Qhat||_F.
   Qhat = 0.5 * (Qhat + Qhat.transpose()).eval();
   const double shift = 100.0 * static_cast<double>(Qhat.rows()) * kEps * Qhat.norm();
@@ -553,14 +559,8 @@ SubspaceResult DoublingSubspace(Equation equation, const Coefficients& c, double
   //   W = I + G H,  A <- A W^-1 A,  G <- G + A W^-1 G A',  H <- H + A' H W^-1 A,
   // which squares the pencil's eigenvalues at every step; H converges to X quadratically at
   // the rate of the closed loop's spectral radius squared, A to 0.
-  Eigen::LLT<Eigen::MatrixXd> llt(c.R);
-  const Eigen::MatrixXd Wt = llt.matrixL().solve(c.B.transpose());  // L^-1 B'
-  Eigen::MatrixXd Ak = c.A, G = Wt.transpose() * Wt, H = c.Q;
-  if (c.has_s) {
-    const Eigen::MatrixXd V = llt.matrixL().solve(c.S.transpose());  // L^-1 S'
-    Ak -= Wt.transpose() * V;
-    H -= V.transpose() * V;
-  }
+  WithoutCrossTerm w = EliminateCrossTerm(c, Eigen::LLT<Eigen::MatrixXd>(c.R));
+  Eigen::MatrixXd Ak = std::move(w.A), G = std::move(w.G), H = std::move(w.Q);
   H = 0.5 * (H + H.transpose()).eval();
   if (care && !CayleyStart(Ak, G, H, out.cayley_shift, out)) return out;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
