@@ -140,9 +140,9 @@ double EstimateOneNorm(Eigen::Index n, const Outer& F_outer, const Adj& Fa) {
 // time at n = 20..50, 1.05x at n = 60).
 constexpr Eigen::Index kDareCayleyMinStates = 55;
 // From this many states on, the automatic route is the structure-preserving doubling when it
-// applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite): 4 to 7
-// times faster than the direct routes at n = 20..100 (level-3 products and one LU a step,
-// 7 to 10 steps). Below, every route costs well under a millisecond and the direct routes,
+// applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite): its
+// iteration takes 1/4.5 to 1/2.5 of the direct routes' subspace step at n = 20..100 (level-3
+// products and one LU a step, 5 to 14 steps). Below, every route costs well under a millisecond and the direct routes,
 // which classify each eigenvalue against its perturbation radius, stay.
 constexpr Eigen::Index kDoublingMinStates = 20;
 // ... and up to this many: a step costs about 15 n^3 flops against the direct routes' ~200 n^3
