@@ -4,6 +4,7 @@ add_library(galata_robustness
   src/status.cpp
   src/lapack_eigen.cpp
   src/checks.cpp
+  src/stability.cpp
   src/frequency_evaluator.cpp
   src/frequency_response.cpp
   src/frequency_grid.cpp

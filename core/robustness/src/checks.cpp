@@ -16,19 +16,5 @@ void ValidateSystem(const StateSpace& system, const char* caller) {
   }
 }
 
-double SpectralAbscissa(const Eigen::VectorXcd& poles, bool discrete) {
-  double out = discrete ? 0.0 : -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < poles.size(); ++i)
-    out = std::max(out, discrete ? std::abs(poles(i)) : poles(i).real());
-  return out;
-}
-
-bool IsStable(const Eigen::VectorXcd& poles, bool discrete, double matrix_norm) {
-  if (!poles.allFinite()) return false;
-  const double margin = 100.0 * static_cast<double>(poles.size()) *
-                        std::numeric_limits<double>::epsilon() * matrix_norm;
-  const double abscissa = SpectralAbscissa(poles, discrete);
-  return discrete ? abscissa < 1.0 - margin : abscissa < -margin;
-}
 
 }  // namespace galata::robustness::detail

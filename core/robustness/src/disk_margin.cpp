@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -41,14 +42,22 @@ double DiskPhaseMarginDeg(double alpha, double skew) {
   return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
+void RequireSkewInRange(double skew, const char* caller) {
+  if (!(std::abs(skew) <= kMaxAbsSkew)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s: skew must be finite and within [-%g, %g], got %.17g", caller,
+                  kMaxAbsSkew, kMaxAbsSkew, skew);
+    throw std::invalid_argument(buf);
+  }
+}
+
 DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMarginOptions& options) {
   detail::ValidateSystem(loop, "DiskMargin");
   if (loop.num_inputs() != 1 || loop.num_outputs() != 1)
     throw std::invalid_argument(
         "DiskMargin: the loop must be SISO (1x1), got " + std::to_string(loop.num_outputs()) + "x" +
         std::to_string(loop.num_inputs()) + "; use LoopAtATimeDiskMargins for a MIMO loop");
-  if (!std::isfinite(skew))
-    throw std::invalid_argument("DiskMargin: skew must be finite, got " + std::to_string(skew));
+  RequireSkewInRange(skew, "DiskMargin");
   DiskMarginResult out;
   out.skew = skew;
   const ClosedLoopStability cl = CheckClosedLoopStability(loop);
@@ -63,13 +72,21 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
     return out;
   }
   out.closed_loop_stable = cl.stable;
+  out.closed_loop_stability = cl.verdict();
+  if (cl.verdict() == StabilityVerdict::kNotCertified) {
+    out.status = AnalysisStatus::kNotCertified;
+    out.note = "the nominal closed loop's " + cl.certificate.Describe() +
+               ": the disk margin is zero if it is unstable, and is not computed";
+    return out;
+  }
   if (!cl.stable) {
     // f = 1 (delta = 0) already destabilises: the disk margin is zero by definition.
     out.status = AnalysisStatus::kUnstable;
     out.alpha = 0.0;
     out.gain_min = out.gain_max = 1.0;
     out.phase_margin_deg = 0.0;
-    out.note = "the nominal closed loop is unstable: the disk margin is zero";
+    out.note = "the nominal closed loop is " + cl.certificate.Describe() +
+               ": the disk margin is zero";
     return out;
   }
   const PeakQuantity q = PeakQuantity::DiskMargin(loop, skew);
@@ -95,10 +112,20 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
     out.alpha = 1.0 / out.peak;
     out.delta0 = 1.0 / s_shifted;
     const double a = 0.5 * (1.0 - skew), b = 0.5 * (1.0 + skew);
-    out.f0 = (1.0 + a * out.delta0) / (1.0 - b * out.delta0);
+    const std::complex<double> den = 1.0 - b * out.delta0;
+    // On a disk whose boundary passes through infinity (alpha |b| = 1) the destabilising gain
+    // is infinite: +inf, never inf + nan j.
+    if (std::abs(den) <= 8.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(b * out.delta0)))
+      out.f0 = {kInf, 0.0};
+    else
+      out.f0 = (1.0 + a * out.delta0) / den;
   }
   if (std::isinf(out.frequency_rad_s))
-    out.note = "the peak is approached as w -> inf: the destabilising gain f0 is not finite";
+    out.note = "the peak is approached as w -> inf";
+  if (std::isinf(out.f0.real()))
+    out.note += std::string(out.note.empty() ? "" : "; ") +
+                "the destabilising loop gain f0 is infinite (the disk's boundary passes through "
+                "infinity)";
   const DiskGainRange range = DiskGainRangeFromAlpha(out.alpha, skew);
   out.gain_min = range.min;
   out.gain_max = range.max;
@@ -109,13 +136,23 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
 std::vector<DiskMarginResult> LoopAtATimeDiskMargins(const StateSpace& loop, double skew,
                                                      const DiskMarginOptions& options) {
   detail::ValidateSystem(loop, "LoopAtATimeDiskMargins");
+  RequireSkewInRange(skew, "LoopAtATimeDiskMargins");
   if (loop.num_inputs() != loop.num_outputs())
     throw std::invalid_argument("LoopAtATimeDiskMargins: a loop transfer must be square, got " +
                                 std::to_string(loop.num_outputs()) + "x" +
                                 std::to_string(loop.num_inputs()));
   std::vector<DiskMarginResult> out;
-  for (int k = 0; k < loop.num_inputs(); ++k)
+  for (int k = 0; k < loop.num_inputs(); ++k) {
+    if (!CanBreakLoop(loop, k)) {
+      DiskMarginResult ill;
+      ill.skew = skew;
+      ill.status = AnalysisStatus::kIllPosed;
+      ill.note = "with the other loops closed, I + D of those loops is singular: not well posed";
+      out.push_back(ill);
+      continue;
+    }
     out.push_back(DiskMargin(BreakLoop(loop, k), skew, options));
+  }
   return out;
 }
 

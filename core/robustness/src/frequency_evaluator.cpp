@@ -17,6 +17,10 @@ namespace galata::robustness {
 namespace {
 
 using Complex = std::complex<double>;
+// A continuous system whose largest |A_ij| lies outside [1/kScaleAbove, kScaleAbove] is
+// evaluated in a scaled frequency (the constructor): 2^60, where A^2 is still far from
+// double's range but rounding relative to the scale no longer dominates.
+constexpr double kScaleAbove = 1152921504606846976.0;  // 2^60
 
 // The O(n^2) kernel. M = pI - H^T is LOWER Hessenberg; its single superdiagonal is removed
 // by column operations between adjacent columns with partial pivoting, M E_0 ... E_{n-2} = L.
@@ -167,6 +171,9 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& system, bool balance) {
   Eigen::MatrixXd c = transposed_ ? Eigen::MatrixXd(system.B.transpose()) : system.C;
   d_ = transposed_ ? Eigen::MatrixXd(system.D.transpose()) : system.D;
   const int n = static_cast<int>(a.rows());
+  // Discrete time works on the delta form F = A - I (exact for entries of A in [0.5, 2]): the
+  // poles near z = 1 and the evaluation near w = 0 keep their digits.
+  if (is_discrete()) a -= Eigen::MatrixXd::Identity(n, n);
   if (n > 0 && balance) {
     // Diagonal scaling only (job 'S'): a similarity that is exact in floating point.
     std::vector<double> scale(static_cast<std::size_t>(n));
@@ -179,6 +186,20 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& system, bool balance) {
       c.col(i) *= scale[static_cast<std::size_t>(i)];
     }
   }
+  if (n > 0 && !is_discrete()) {
+    // A continuous system whose A is far from unit scale is evaluated in s / sigma, sigma a
+    // power of four: (sI - A)^-1 = ((s/sigma) I - A/sigma)^-1 / sigma, split evenly between B
+    // and C. Exact, and it keeps the squared level-set problems (A^2) inside double's range.
+    const double largest = a.cwiseAbs().maxCoeff();
+    if (largest > kScaleAbove || (largest > 0.0 && largest < 1.0 / kScaleAbove)) {
+      const int half = static_cast<int>(std::lround(std::log2(largest) / 2.0));
+      frequency_scale_ = std::ldexp(1.0, 2 * half);
+      a = a * std::ldexp(1.0, -2 * half);
+      b = b * std::ldexp(1.0, -half);
+      c = c * std::ldexp(1.0, -half);
+    }
+  }
+  working_ = a;
   if (n > 0) {
     Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
     h_ = hess.matrixH();
@@ -207,6 +228,18 @@ std::complex<double> FrequencyEvaluator::PointAt(double frequency_rad_s) const {
   if (!is_discrete()) return {0.0, frequency_rad_s};
   const double theta = frequency_rad_s * sample_time_s_;
   return {std::cos(theta), std::sin(theta)};
+}
+
+std::complex<double> FrequencyEvaluator::WorkingPoint(double frequency_rad_s) const {
+  if (!is_discrete()) return {0.0, frequency_rad_s / frequency_scale_};
+  // z - 1 = (cos theta - 1) + j sin theta, with cos theta - 1 = -2 sin^2(theta / 2).
+  const double theta = frequency_rad_s * sample_time_s_;
+  const double half = std::sin(0.5 * theta);
+  return {-2.0 * half * half, std::sin(theta)};
+}
+
+std::complex<double> FrequencyEvaluator::ToWorkingPoint(std::complex<double> point) const {
+  return is_discrete() ? point - 1.0 : point / frequency_scale_;
 }
 
 bool FrequencyEvaluator::Solve(std::complex<double> point, std::vector<double>& rr,
@@ -341,12 +374,13 @@ Eigen::MatrixXcd FrequencyEvaluator::EvaluateReduced(std::complex<double> point)
 }
 
 Eigen::MatrixXcd FrequencyEvaluator::EvaluateAt(std::complex<double> point) const {
-  Eigen::MatrixXcd g = EvaluateReduced(point);
+  Eigen::MatrixXcd g = EvaluateReduced(ToWorkingPoint(point));
   return transposed_ ? Eigen::MatrixXcd(g.transpose()) : g;
 }
 
 Eigen::MatrixXcd FrequencyEvaluator::Evaluate(double frequency_rad_s) const {
-  return EvaluateAt(PointAt(frequency_rad_s));
+  Eigen::MatrixXcd g = EvaluateReduced(WorkingPoint(frequency_rad_s));
+  return transposed_ ? Eigen::MatrixXcd(g.transpose()) : g;
 }
 
 Eigen::MatrixXcd FrequencyEvaluator::ValueAtInfinity() const {
@@ -359,7 +393,7 @@ Eigen::MatrixXcd FrequencyEvaluator::Derivative(double frequency_rad_s) const {
   const int n = num_states(), p = static_cast<int>(c_.rows()), m = static_cast<int>(b_.cols());
   Eigen::MatrixXcd dg = Eigen::MatrixXcd::Zero(p, m);
   if (n > 0) {
-    const Complex point = PointAt(frequency_rad_s);
+    const Complex point = WorkingPoint(frequency_rad_s);
     rr_.assign(static_cast<std::size_t>(n) * p, 0.0);
     ri_.assign(static_cast<std::size_t>(n) * p, 0.0);
     for (int j = 0; j < p; ++j)
@@ -372,21 +406,33 @@ Eigen::MatrixXcd FrequencyEvaluator::Derivative(double frequency_rad_s) const {
       Eigen::Map<const Eigen::MatrixXd> zr(rr_.data(), n, p), zi(ri_.data(), n, p);
       dg.real() = -(zr.transpose() * b_);
       dg.imag() = -(zi.transpose() * b_);
-      // Chain rule: dp/domega = j (continuous) or j Ts z (discrete).
-      const Complex dp = is_discrete() ? Complex(0.0, sample_time_s_) * point : Complex(0.0, 1.0);
+      // Chain rule: dp/domega = j / sigma (continuous) or j Ts z (discrete, p = z - 1).
+      const Complex dp = is_discrete() ? Complex(0.0, sample_time_s_) * PointAt(frequency_rad_s)
+                                       : Complex(0.0, 1.0 / frequency_scale_);
       dg *= dp;
     }
   }
   return transposed_ ? Eigen::MatrixXcd(dg.transpose()) : dg;
 }
 
-const Eigen::VectorXcd& FrequencyEvaluator::Poles() const {
-  if (!poles_) {
-    detail::Eigenvalues e = detail::HessenbergEigenvalues(h_);
-    if (!e.ok) e = detail::GeneralEigenvalues(h_);
-    poles_ = e.values;
+const StabilityCertificate& FrequencyEvaluator::Stability() const {
+  if (!stability_) {
+    // Certified on the balanced working matrix (A / sigma, or the delta form A - I), then
+    // brought back to the s- or z-plane.
+    StabilityCertificate s = is_discrete() ? CertifyDiscreteStability(working_)
+                                           : CertifyContinuousStability(working_);
+    if (!is_discrete()) {
+      s.poles *= frequency_scale_;
+      s.error_bounds *= frequency_scale_;
+      s.decisive_distance *= frequency_scale_;
+      s.decisive_bound *= frequency_scale_;
+      s.spectral_abscissa *= frequency_scale_;
+    }
+    stability_ = std::move(s);
   }
-  return *poles_;
+  return *stability_;
 }
+
+const Eigen::VectorXcd& FrequencyEvaluator::Poles() const { return Stability().poles; }
 
 }  // namespace galata::robustness

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <cstdio>
+#include <string>
 #include <stdexcept>
 
 #include "checks.hpp"
@@ -41,24 +42,29 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
   out.method = "level_set";
   out.band_high_rad_s = r.nyquist_rad_s();
 
-  // The norm of an unstable system is infinite: say so rather than return the L-inf value.
-  const Eigen::VectorXcd& poles = r.Poles();
-  if (!poles.allFinite()) {
+  // The norm of an unstable system is infinite: say so rather than return the L-inf value,
+  // and say so only when the poles show it (stability.hpp).
+  const StabilityCertificate& stability = r.Stability();
+  const Eigen::VectorXcd& poles = stability.poles;
+  if (!stability.ok) {
     out.status = AnalysisStatus::kNumericalFailure;
     out.note = "the eigenvalues of the realisation could not be computed";
     return out;
   }
-  if (!detail::IsStable(poles, r.is_discrete(), r.hessenberg().norm())) {
-    std::ostringstream os;
-    os << "the spectral " << (r.is_discrete() ? "radius " : "abscissa ")
-       << detail::SpectralAbscissa(poles, r.is_discrete())
-       << (r.is_discrete() ? " is not below 1" : " is not below 0")
-       << " by more than rounding: the H-infinity norm is infinite";
-    out.status = AnalysisStatus::kUnstable;
-    out.norm = kInf;
-    out.lower_bound = kInf;
-    out.note = os.str();
-    return out;
+  switch (stability.verdict) {
+    case StabilityVerdict::kStable:
+      break;
+    case StabilityVerdict::kUnstable:
+    case StabilityVerdict::kOnBoundary:
+      out.status = AnalysisStatus::kUnstable;
+      out.norm = kInf;
+      out.lower_bound = kInf;
+      out.note = stability.Describe() + ": the H-infinity norm is infinite";
+      return out;
+    case StabilityVerdict::kNotCertified:
+      out.status = AnalysisStatus::kNotCertified;
+      out.note = stability.Describe() + ": whether the H-infinity norm is finite is not known";
+      return out;
   }
 
   // Starting values: the ends of the axis, the caller's frequencies and every mode.
@@ -91,7 +97,8 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
     return out;
   }
   if (best == 0.0) {
-    for (double w : LogSpace(1e-3, 1e3, 61)) consider(r.is_discrete() ? w * w_max / 1e3 : w);
+    for (double w : LogSpace(1e-3, 1e3, 61))
+      consider(r.is_discrete() ? w * w_max / 1e3 : w * r.frequency_scale());
     if (best == 0.0) {
       out.status = AnalysisStatus::kConverged;
       out.norm = 0.0;
@@ -144,7 +151,9 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
     if (c.status != AnalysisStatus::kConverged) {
       out.status = AnalysisStatus::kNumericalFailure;
       out.lower_bound = best;
-      out.note = "the level-set eigenvalue problem failed at gamma = " + std::to_string(gamma);
+      char level[32];
+      std::snprintf(level, sizeof level, "%.17g", gamma);
+      out.note = std::string("the level-set eigenvalue problem failed at gamma = ") + level;
       return out;
     }
     // Between consecutive crossings the gain stays on one side of gamma; the ends of the axis

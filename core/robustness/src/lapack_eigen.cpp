@@ -2,6 +2,7 @@
 
 #include <lapacke.h>
 
+#include <limits>
 #include <vector>
 
 namespace galata::robustness::detail {
@@ -20,6 +21,36 @@ Eigenvalues GeneralEigenvalues(Eigen::MatrixXd matrix) {
                                         wi.data(), &unused, 1, &unused, 1);
   for (lapack_int i = 0; i < n; ++i)
     out.values(i) = {wr[static_cast<std::size_t>(i)], wi[static_cast<std::size_t>(i)]};
+  out.ok = info == 0 && out.values.allFinite();
+  return out;
+}
+
+ConditionedEigenvalues EigenvaluesWithErrorBounds(Eigen::MatrixXd matrix) {
+  ConditionedEigenvalues out;
+  const lapack_int n = static_cast<lapack_int>(matrix.rows());
+  out.values.resize(n);
+  out.error_bounds.resize(n);
+  if (n == 0) {
+    out.ok = true;
+    return out;
+  }
+  const auto un = static_cast<std::size_t>(n);
+  std::vector<double> wr(un), wi(un), scale(un), rconde(un), rcondv(un), vl(un * un), vr(un * un);
+  lapack_int ilo = 0, ihi = 0;
+  double abnrm = 0.0;
+  // Condition numbers of the eigenvalues need both eigenvector sets (SENSE = 'E').
+  const lapack_int info = LAPACKE_dgeevx(LAPACK_COL_MAJOR, 'B', 'V', 'V', 'E', n, matrix.data(), n,
+                                         wr.data(), wi.data(), vl.data(), n, vr.data(), n, &ilo,
+                                         &ihi, scale.data(), &abnrm, rconde.data(), rcondv.data());
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (lapack_int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    out.values(i) = {wr[k], wi[k]};
+    const bool isolated = i + 1 < ilo || i + 1 > ihi || ilo == ihi;
+    out.error_bounds(i) = isolated ? 0.0
+                          : rconde[k] > 0.0 ? eps * abnrm / rconde[k]
+                                            : std::numeric_limits<double>::infinity();
+  }
   out.ok = info == 0 && out.values.allFinite();
   return out;
 }

@@ -12,6 +12,16 @@ struct Eigenvalues {
 // Eigenvalues of a general real matrix (DGEEV: balancing, Hessenberg reduction, QR).
 Eigenvalues GeneralEigenvalues(Eigen::MatrixXd matrix);
 
+// Eigenvalues with first-order error bounds (DGEEVX: permutation and scaling, reciprocal
+// condition numbers): bound_i = eps ||A_bal||_1 / rcond_i, and 0 for an eigenvalue the
+// permutation isolates (a diagonal entry, exact) or a 1 x 1 remaining block.
+struct ConditionedEigenvalues {
+  Eigen::VectorXcd values;
+  Eigen::VectorXd error_bounds;
+  bool ok = false;
+};
+ConditionedEigenvalues EigenvaluesWithErrorBounds(Eigen::MatrixXd matrix);
+
 // Eigenvalues of a matrix already in upper Hessenberg form (DHSEQR).
 Eigenvalues HessenbergEigenvalues(Eigen::MatrixXd hessenberg);
 

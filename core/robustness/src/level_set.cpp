@@ -36,17 +36,15 @@ void AcceptSquared(Complex mu, double tau, std::vector<double>& w) {
   w.push_back(std::sqrt(std::abs(mu.real())));
 }
 
-// Real roots nu = cos(w Ts) in [-1, 1].
-void AcceptCosine(Complex nu, double ts, std::vector<double>& w) {
-  if (!std::isfinite(nu.real()) || !std::isfinite(nu.imag())) return;
-  if (std::abs(nu.imag()) > kNearReal * std::max(1.0, std::abs(nu))) return;
-  const double c = nu.real();
-  if (c < -1.0 - kNearReal || c > 1.0 + kNearReal) return;
-  // Just outside [-1, 1] by rounding: cos(theta) ~ 1 - theta^2/2 keeps theta's magnitude.
-  const double theta = c > 1.0    ? std::sqrt(2.0 * (c - 1.0))
-                       : c < -1.0 ? std::numbers::pi - std::sqrt(2.0 * (-1.0 - c))
-                                  : std::acos(c);
-  w.push_back(theta / ts);
+// Real roots eta = 1 - cos(w Ts) = 2 sin^2(w Ts / 2) in [0, 2]: the delta form keeps the
+// roots near w = 0 to full relative accuracy, where cos(w Ts) would lose them against 1.
+void AcceptDelta(Complex eta, double tau, double ts, std::vector<double>& w) {
+  if (!std::isfinite(eta.real()) || !std::isfinite(eta.imag())) return;
+  if (std::abs(eta.imag()) > kNearReal * std::abs(eta) + tau) return;
+  if (eta.real() < -tau || eta.real() > 2.0 + tau + kNearReal) return;
+  // Pushed just outside [0, 2] by rounding: keep the magnitude as a starting point.
+  const double e = std::min(std::abs(eta.real()), 2.0);
+  w.push_back(2.0 * std::asin(std::sqrt(0.5 * e)) / ts);
 }
 
 void AcceptImaginaryAxis(Complex s, double tau, std::vector<double>& w) {
@@ -59,6 +57,14 @@ void AcceptUnitCircle(Complex z, double ts, std::vector<double>& w) {
   if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return;
   if (std::abs(std::abs(z) - 1.0) > kNearReal) return;
   w.push_back(std::abs(std::arg(z)) / ts);
+}
+
+// The working state matrix as the pencils need it: A / sigma (continuous) or A = F + I
+// (discrete; the delta form is undone here, where the symplectic pencil needs A itself).
+Eigen::MatrixXd StateMatrix(const FrequencyEvaluator& g) {
+  const Eigen::MatrixXd& h = g.hessenberg();
+  if (!g.is_discrete()) return h;
+  return h + Eigen::MatrixXd::Identity(h.rows(), h.cols());
 }
 
 struct Roots {
@@ -135,22 +141,27 @@ Roots SquaredLevelContinuous(const FrequencyEvaluator& g, double gamma) {
   return r;
 }
 
-// Re F(e^{jwTs}) = df + 2 C_S (nu I - As)(As^2 - 2 nu As + I)^-1 B_S: roots in nu = cos(wTs).
+// Discrete, in the delta form G = As - I (the hessenberg() of a discrete evaluator is A - I):
+// Re F(e^{jwTs}) = df + ch0 (eta I + G)(G^2 + 2 eta (G + I))^-1 bh with eta = 1 - cos(w Ts),
+// a pencil of size n + 1 in eta.
 Roots SquaredLevelDiscrete(const FrequencyEvaluator& g, double gamma) {
   const Cayley cy = MakeCayley(g, gamma);
   const int n = g.num_states();
+  const Eigen::MatrixXd id = Eigen::MatrixXd::Identity(n, n);
   Eigen::MatrixXd m(n + 1, n + 1), nn = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  m.topLeftCorner(n, n) = cy.as * cy.as + Eigen::MatrixXd::Identity(n, n);
+  m.topLeftCorner(n, n) = cy.as * cy.as;
   m.topRightCorner(n, 1) = -cy.bh;
   m.bottomLeftCorner(1, n) = cy.ch0 * cy.as;
   m(n, n) = cy.df;
-  nn.topLeftCorner(n, n) = 2.0 * cy.as;
-  nn.bottomLeftCorner(1, n) = cy.ch0;
+  nn.topLeftCorner(n, n) = -2.0 * (cy.as + id);
+  nn.bottomLeftCorner(1, n) = -cy.ch0;
   Roots r;
-  r.method = "cayley_cosine_qz";
+  r.method = "cayley_delta_qz";
   r.size = n + 1;
   const double ts = g.sample_time_s();
-  r.ok = ForEachPencilRoot(m, nn, [&](Complex nu, double) { AcceptCosine(nu, ts, r.w); });
+  r.ok = ForEachPencilRoot(m, nn, [&](Complex eta, double scale) {
+    AcceptDelta(eta, 100.0 * (n + 1) * kEps * scale, ts, r.w);
+  });
   return r;
 }
 
@@ -170,19 +181,21 @@ Roots SquaredPhaseContinuous(const FrequencyEvaluator& g) {
   return r;
 }
 
-// Im G(e^{jwTs}) = -sin(wTs) c (H^2 - 2 nu H + I)^-1 b: zeros in nu = cos(wTs).
+// Im G(e^{jwTs}) = -sin(wTs) c (F^2 + 2 eta (F + I))^-1 b with F = A - I: zeros in
+// eta = 1 - cos(wTs).
 Roots SquaredPhaseDiscrete(const FrequencyEvaluator& g) {
   const int n = g.num_states();
-  const Eigen::MatrixXd& h = g.hessenberg();
+  const Eigen::MatrixXd& f = g.hessenberg();
   Eigen::MatrixXd m(n + 1, n + 1), nn = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  m << h * h + Eigen::MatrixXd::Identity(n, n), -g.input_matrix().col(0), g.output_matrix().row(0),
-      0.0;
-  nn.topLeftCorner(n, n) = 2.0 * h;
+  m << f * f, -g.input_matrix().col(0), g.output_matrix().row(0), 0.0;
+  nn.topLeftCorner(n, n) = -2.0 * (f + Eigen::MatrixXd::Identity(n, n));
   Roots r;
-  r.method = "cosine_zeros_qz";
+  r.method = "delta_zeros_qz";
   r.size = n + 1;
   const double ts = g.sample_time_s();
-  r.ok = ForEachPencilRoot(m, nn, [&](Complex nu, double) { AcceptCosine(nu, ts, r.w); });
+  r.ok = ForEachPencilRoot(m, nn, [&](Complex eta, double scale) {
+    AcceptDelta(eta, 100.0 * (n + 1) * kEps * scale, ts, r.w);
+  });
   return r;
 }
 
@@ -190,7 +203,7 @@ Roots SquaredPhaseDiscrete(const FrequencyEvaluator& g) {
 // (discrete) of K = G / gamma at level 1, unknowns (x, costate, u).
 Roots PencilLevel(const FrequencyEvaluator& g, double gamma) {
   const int n = g.num_states();
-  const Eigen::MatrixXd& h = g.hessenberg();
+  const Eigen::MatrixXd h = StateMatrix(g);
   const Eigen::MatrixXd bk = g.input_matrix() / gamma;
   const Eigen::MatrixXd& c = g.output_matrix();
   const Eigen::MatrixXd dk = g.feedthrough() / gamma;
@@ -233,7 +246,7 @@ Roots PencilLevel(const FrequencyEvaluator& g, double gamma) {
 // Im G = 0 as the zeros of G(s) - G(-s) (continuous) or G(z) - G(1/z) (discrete), size 2n+1.
 Roots PencilPhase(const FrequencyEvaluator& g) {
   const int n = g.num_states();
-  const Eigen::MatrixXd& h = g.hessenberg();
+  const Eigen::MatrixXd h = StateMatrix(g);
   const Eigen::VectorXd b = g.input_matrix().col(0);
   const Eigen::RowVectorXd c = g.output_matrix().row(0);
   const int size = 2 * n + 1;
@@ -298,6 +311,8 @@ Crossings Finish(const FrequencyEvaluator& g, Roots roots, bool siso, bool level
     return out;
   }
   const double w_max = g.nyquist_rad_s();
+  // The continuous routes find roots in the working frequency w / sigma.
+  for (double& w : roots.w) w *= g.frequency_scale();
   // Relative residual: log |G|/gamma for a level, sin(arg G) for the real axis.
   auto condition = [&](double w, double* f, double* df) {
     const Complex v = g.Evaluate(w)(0, 0);

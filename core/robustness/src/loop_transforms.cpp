@@ -78,13 +78,21 @@ ClosedLoopStability CheckClosedLoopStability(const StateSpace& loop) {
   ClosedLoopStability out;
   out.well_posed = IsWellPosedLoop(loop);
   if (!out.well_posed) return out;
-  const Eigen::MatrixXd a = ClosedLoopStateMatrix(loop);
-  const detail::Eigenvalues e = detail::GeneralEigenvalues(a);
-  out.ok = e.ok;
-  out.poles = e.values;
-  if (!e.ok) return out;
-  out.spectral_abscissa = detail::SpectralAbscissa(e.values, loop.is_discrete());
-  out.stable = detail::IsStable(e.values, loop.is_discrete(), a.norm());
+  const Closed c = Close(loop, "CheckClosedLoopStability");
+  // Discrete loops are certified in the delta form (A - I) - B E C: the poles near z = 1
+  // keep their digits.
+  if (loop.is_discrete()) {
+    const Eigen::Index n = loop.num_states();
+    out.certificate = CertifyDiscreteStability(loop.A - Eigen::MatrixXd::Identity(n, n) -
+                                               loop.B * c.ec);
+  } else {
+    out.certificate = CertifyContinuousStability(c.a);
+  }
+  out.ok = out.certificate.ok;
+  out.poles = out.certificate.poles;
+  if (!out.ok) return out;
+  out.spectral_abscissa = out.certificate.spectral_abscissa;
+  out.stable = out.certificate.stable();
   return out;
 }
 
@@ -102,12 +110,30 @@ StateSpace ComplementarySensitivitySystem(const StateSpace& loop) {
 
 StateSpace DiskMarginSystem(const StateSpace& loop, double skew) {
   if (!std::isfinite(skew))
-    throw std::invalid_argument("DiskMarginSystem: skew must be finite, got " +
-                                std::to_string(skew));
+    throw std::invalid_argument("DiskMarginSystem: skew must be finite");
   Closed c = Close(loop, "DiskMarginSystem");
   const Eigen::Index p = loop.num_outputs();
   return Make(loop, std::move(c.a), std::move(c.be), -c.ec,
               c.e + 0.5 * (skew - 1.0) * Eigen::MatrixXd::Identity(p, p));
+}
+
+bool CanBreakLoop(const StateSpace& loop, int channel) {
+  RequireSquare(loop, "CanBreakLoop");
+  const int p = loop.num_outputs();
+  if (channel < 0 || channel >= p)
+    throw std::invalid_argument("CanBreakLoop: channel " + std::to_string(channel) +
+                                " is outside 0.." + std::to_string(p - 1));
+  if (p == 1) return true;
+  Eigen::MatrixXd m(p - 1, p - 1);
+  for (int i = 0, r = 0; i < p; ++i) {
+    if (i == channel) continue;
+    for (int j = 0, k = 0; j < p; ++j) {
+      if (j == channel) continue;
+      m(r, k++) = (i == j ? 1.0 : 0.0) + loop.D(i, j);
+    }
+    ++r;
+  }
+  return ReciprocalCondition(m) > kWellPosed;
 }
 
 StateSpace BreakLoop(const StateSpace& loop, int channel) {

@@ -62,11 +62,22 @@ SensitivityReport SensitivityPeaks(const StateSpace& loop, const SensitivityOpti
     return out;
   }
   out.closed_loop_stable = cl.stable && cl.ok;
+  out.closed_loop_stability = cl.verdict();
   if (!out.closed_loop_stable) {
-    out.status = cl.ok ? AnalysisStatus::kUnstable : AnalysisStatus::kNumericalFailure;
-    out.ms = out.mt = kInf;
-    out.note = "the closed loop is not stable: S and T have no finite H-infinity norm";
-    if (siso) out.guaranteed.reason = "the closed loop is unstable";
+    if (!cl.ok) {
+      out.status = AnalysisStatus::kNumericalFailure;
+      out.note = "the closed-loop eigenvalues could not be computed";
+    } else if (cl.verdict() == StabilityVerdict::kNotCertified) {
+      out.status = AnalysisStatus::kNotCertified;
+      out.note = "closed loop " + cl.certificate.Describe() +
+                 ": whether S and T have finite H-infinity norms is not known";
+    } else {
+      out.status = AnalysisStatus::kUnstable;
+      out.ms = out.mt = kInf;
+      out.note = "closed loop " + cl.certificate.Describe() +
+                 ": S and T have no finite H-infinity norm";
+    }
+    if (siso) out.guaranteed.reason = "the closed loop is not certified stable";
     return out;
   }
   HinfNormOptions hinf;

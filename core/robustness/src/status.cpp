@@ -18,6 +18,8 @@ const char* ToString(AnalysisStatus status) {
       return "numerical_failure";
     case AnalysisStatus::kNotApplicable:
       return "not_applicable";
+    case AnalysisStatus::kNotCertified:
+      return "not_certified";
   }
   return "unknown";
 }

@@ -57,14 +57,23 @@ TEST(HinfNorm, APeakAtInfinityIsTheFeedthrough) {
 
 TEST(HinfNorm, AnUnstableSystemHasNoFiniteNorm) {
   for (const StateSpace& g : {FromTransferFunction({1.0}, {1.0, -1.0}),
-                              FromTransferFunction({1.0}, {1.0, 1.0, 0.0}),     // an integrator
-                              FromTransferFunction({1.0}, {1.0, 0.0, 4.0})}) {  // undamped
+                              FromTransferFunction({1.0}, {1.0, 1.0, 0.0})}) {  // an integrator
     const HinfNormResult r = HinfNorm(g);
-    EXPECT_EQ(r.status, AnalysisStatus::kUnstable);
+    EXPECT_EQ(r.status, AnalysisStatus::kUnstable) << r.note;
     EXPECT_TRUE(std::isinf(r.norm));
     EXPECT_FALSE(r.is_exact);
     EXPECT_FALSE(r.note.empty());
   }
+}
+
+TEST(HinfNorm, AnUndampedPairWithinRoundingOfTheAxisIsNotCertifiedEitherWay) {
+  // 1/(s^2 + 4): the computed poles are +-2j, but their error bound is not zero, so floating
+  // point cannot say on which side of the axis the realisation's poles are.
+  const HinfNormResult r = HinfNorm(FromTransferFunction({1.0}, {1.0, 0.0, 4.0}));
+  EXPECT_EQ(r.status, AnalysisStatus::kNotCertified) << r.note;
+  EXPECT_FALSE(r.is_exact);
+  EXPECT_NE(r.note.find("cannot be certified"), std::string::npos) << r.note;
+  EXPECT_NE(r.note.find("error bound"), std::string::npos) << r.note;
 }
 
 TEST(HinfNorm, DiscreteFirstOrderPeaksAtTheEndsOfTheUnitCircle) {
@@ -99,7 +108,7 @@ TEST(HinfNorm, DiscreteResonanceMatchesItsContinuousCounterpartThroughTheBilinea
     EXPECT_LE(RelativeError(rd.norm, rc.norm), 1e-11) << ToString(method);
     EXPECT_LE(RelativeError(rd.frequency_rad_s, 2.0 / ts * std::atan(rc.frequency_rad_s * a)),
               1e-6);
-    EXPECT_NE(rd.method.find(method == LevelSetMethod::kPencil ? "symplectic" : "cosine"),
+    EXPECT_NE(rd.method.find(method == LevelSetMethod::kPencil ? "symplectic" : "delta"),
               std::string::npos)
         << rd.method;
   }

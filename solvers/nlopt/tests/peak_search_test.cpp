@@ -133,7 +133,7 @@ TEST(PeakSearch, WorksOnTheUnitCircle) {
   EXPECT_LE(r.grid.value, r.refined.value);
   EXPECT_LE(r.refined.value, r.exact.upper_bound);
   EXPECT_LE(r.peak.frequency_rad_s, std::numbers::pi / ts);
-  EXPECT_NE(r.exact.method.find("cosine"), std::string::npos);
+  EXPECT_NE(r.exact.method.find("delta"), std::string::npos);
 }
 
 }  // namespace

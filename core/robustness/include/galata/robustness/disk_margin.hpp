@@ -11,6 +11,7 @@
 
 #include "galata/core/state_space.hpp"
 #include "galata/robustness/hinf_norm.hpp"
+#include "galata/robustness/stability.hpp"
 #include "galata/robustness/status.hpp"
 
 namespace galata::robustness {
@@ -37,8 +38,15 @@ struct DiskMarginResult {
   double peak = std::numeric_limits<double>::quiet_NaN();  // ||S + (sigma - 1)/2||_inf
   HinfNormResult norm;                                     // the evidence behind alpha
   bool closed_loop_stable = false;
+  StabilityVerdict closed_loop_stability = StabilityVerdict::kNotCertified;
   std::string note;
 };
+
+// The skews accepted: S + (skew - 1)/2 loses log10 |skew| digits to cancellation, three at
+// the limit; beyond it the disk is a half-plane to within 1e-3 and nothing is gained.
+inline constexpr double kMaxAbsSkew = 1e3;
+// Throws std::invalid_argument (naming the caller and the limit) unless |skew| <= kMaxAbsSkew.
+void RequireSkewInRange(double skew, const char* caller);
 
 // SISO loop L; throws std::invalid_argument for a MIMO loop (use LoopAtATimeDiskMargins) or a
 // non-finite skew.

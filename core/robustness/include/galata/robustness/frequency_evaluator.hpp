@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "galata/core/state_space.hpp"
+#include "galata/robustness/stability.hpp"
 
 namespace galata::robustness {
 
@@ -38,31 +39,41 @@ class FrequencyEvaluator {
   // The value approached as omega -> infinity (continuous: D). Discrete: G at Nyquist.
   Eigen::MatrixXcd ValueAtInfinity() const;
 
-  // Eigenvalues of A (from the Hessenberg form, computed on first use).
+  // Eigenvalues of A, certified for stability (stability.hpp); computed on first use.
   const Eigen::VectorXcd& Poles() const;
+  const StabilityCertificate& Stability() const;
 
-  // The reduced realisation (H, B, C, D) with H upper Hessenberg. When the system has more
-  // outputs than inputs it is the realisation of the transpose G^T, which has the same
-  // singular values (transposed() says which).
+  // The reduced realisation (H, B, C, D) with H upper Hessenberg, in working coordinates:
+  // continuous, G(s) = C (p I - H)^-1 B + D at p = s / frequency_scale(); discrete, the delta
+  // form, G(z) = C (p I - H)^-1 B + D at p = z - 1 (H is similar to A - I). When the system
+  // has more outputs than inputs it is the realisation of the transpose G^T, which has the
+  // same singular values (transposed() says which).
   const Eigen::MatrixXd& hessenberg() const { return h_; }
   const Eigen::MatrixXd& input_matrix() const { return b_; }
   const Eigen::MatrixXd& output_matrix() const { return c_; }
   const Eigen::MatrixXd& feedthrough() const { return d_; }
   bool transposed() const { return transposed_; }
+  // sigma: 1 unless A is far from unit scale (a power of four; always 1 in discrete time).
+  double frequency_scale() const { return frequency_scale_; }
+  // The working point p of a frequency (j w / sigma, or z - 1 without cancellation).
+  std::complex<double> WorkingPoint(double frequency_rad_s) const;
 
  private:
   // Z = (pI - H^T)^-1 R, columns of R in (rr, ri), overwritten. Returns false if singular.
   bool Solve(std::complex<double> point, std::vector<double>& rr, std::vector<double>& ri,
              int columns) const;
   Eigen::MatrixXcd EvaluateReduced(std::complex<double> point) const;
+  std::complex<double> ToWorkingPoint(std::complex<double> point) const;
 
   int num_inputs_ = 0;
   int num_outputs_ = 0;
   double sample_time_s_ = 0.0;
   bool transposed_ = false;
+  double frequency_scale_ = 1.0;
+  Eigen::MatrixXd working_;  // the balanced working matrix before the Hessenberg reduction
   Eigen::MatrixXd h_, b_, c_, d_;
   Eigen::MatrixXd h_rows_;  // H^T stored column-major: column j is row j of H
-  mutable std::optional<Eigen::VectorXcd> poles_;
+  mutable std::optional<StabilityCertificate> stability_;
   // Scratch for the O(n^2) solve (not thread-safe; the library uses no threads).
   mutable std::vector<double> active_[2][2], rr_, ri_, lr_, li_;
   mutable std::vector<char> swapped_;

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "galata/core/state_space.hpp"
+#include "galata/robustness/stability.hpp"
 
 namespace galata::robustness {
 
@@ -16,10 +17,12 @@ Eigen::MatrixXd ClosedLoopStateMatrix(const StateSpace& loop);
 
 struct ClosedLoopStability {
   bool well_posed = false;
-  bool stable = false;             // every pole strictly inside the left half plane (unit disc)
+  bool stable = false;             // certified: every pole inside by more than its error bound
   bool ok = false;                 // false when the eigenvalue solver failed
   double spectral_abscissa = 0.0;  // max Re(pole) (continuous) or max |pole| (discrete)
   Eigen::VectorXcd poles;
+  StabilityCertificate certificate;  // the verdict and its figures (stability.hpp)
+  StabilityVerdict verdict() const { return certificate.verdict; }
 };
 ClosedLoopStability CheckClosedLoopStability(const StateSpace& loop);
 
@@ -34,5 +37,8 @@ StateSpace DiskMarginSystem(const StateSpace& loop, double skew);
 // L_i = L_ii - L_ir (I + L_rr)^-1 L_ri. Throws std::invalid_argument for a bad channel or a
 // loop whose remaining channels are not well posed.
 StateSpace BreakLoop(const StateSpace& loop, int channel);
+// False when closing every channel but `channel` is not well posed (I + D_rr singular), so
+// that BreakLoop would throw.
+bool CanBreakLoop(const StateSpace& loop, int channel);
 
 }  // namespace galata::robustness

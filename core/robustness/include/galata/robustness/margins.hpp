@@ -3,12 +3,25 @@
 // EVERY crossover is reported: phase crossovers (Im L = 0, Re L < 0) and gain crossovers
 // (|L| = 1) are the real roots of eigenvalue problems (level_set.hpp), refined by Newton
 // steps on the exact condition, not samples of a grid.
+//
+// Loops whose gain does not roll off (continuous time, L -> D as w -> inf):
+// - |D| = 1: a gain crossover at infinite frequency, listed with frequency +inf, phase margin
+//   180 + arg D (180 deg for D = 1) and delay margin 0: with any delay tau > 0 the delayed
+//   loop 1 + L(s) e^{-s tau} has infinitely many roots whose real parts tend to 0, so it is
+//   not exponentially stable.
+// - |D| > 1: no gain crossover there, but the delay margin is 0 (at frequency +inf): any
+//   delay tau > 0 gives roots near Re s = ln|D| / tau > 0.
+// - |L| = 1 at every frequency (L = D = 1, or an all-pass loop): every frequency is a gain
+//   crossover; the phase margin is its least value over the axis (180 deg for L = 1, 0 where
+//   an all-pass L reaches -1), reported at frequency +inf, and the delay margin is 0.
+// docs/adr/0004-margins-of-loops-that-do-not-roll-off.md gives the derivations.
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "galata/core/state_space.hpp"
 #include "galata/robustness/level_set.hpp"
+#include "galata/robustness/stability.hpp"
 #include "galata/robustness/status.hpp"
 
 namespace galata::robustness {
@@ -26,7 +39,7 @@ struct GainMargin {
 
 struct PhaseMargin {
   double value_deg = 0.0;        // 180 + arg L, wrapped into (-180, 180]
-  double frequency_rad_s = 0.0;  // the gain crossover, |L| = 1
+  double frequency_rad_s = 0.0;  // the gain crossover, |L| = 1; +inf when L -> |D| = 1
   // The smallest added delay that puts this crossover on -1: 1 + L(jw) e^{-jw tau} = 0.
   double delay_margin_s = std::numeric_limits<double>::infinity();
 };
@@ -51,8 +64,10 @@ struct MarginReport {
   double phase_margin_frequency_rad_s = std::numeric_limits<double>::quiet_NaN();
   double delay_margin_s = std::numeric_limits<double>::infinity();
   double delay_margin_frequency_rad_s = std::numeric_limits<double>::quiet_NaN();
-  bool closed_loop_stable = false;
+  bool closed_loop_stable = false;  // certified (closed_loop_stability says how)
   double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
+  StabilityVerdict closed_loop_stability = StabilityVerdict::kNotCertified;
+  bool unit_gain_everywhere = false;  // |L| = 1 at every frequency: a crossover band
   std::string method;  // the eigenvalue problems the crossovers came from
   std::vector<std::string> notes;
 };

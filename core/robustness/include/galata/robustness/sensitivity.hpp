@@ -9,6 +9,7 @@
 
 #include "galata/core/state_space.hpp"
 #include "galata/robustness/hinf_norm.hpp"
+#include "galata/robustness/stability.hpp"
 #include "galata/robustness/status.hpp"
 
 namespace galata::robustness {
@@ -43,6 +44,7 @@ struct SensitivityReport {
   HinfNormResult ms_evidence, mt_evidence;
   GuaranteedMargins guaranteed;  // refused, with the reason, for a MIMO loop
   bool closed_loop_stable = false;
+  StabilityVerdict closed_loop_stability = StabilityVerdict::kNotCertified;
   std::string note;
 };
 

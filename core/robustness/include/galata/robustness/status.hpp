@@ -12,6 +12,7 @@ enum class AnalysisStatus {
   kIllPosed,          // the feedback loop is not well posed: I + D is singular
   kNumericalFailure,  // an eigenvalue solver failed or a non-finite value appeared
   kNotApplicable,     // the quantity is not defined for this system (e.g. a SISO-only bound)
+  kNotCertified,      // a decision it depends on (stability) cannot be made in floating point
 };
 
 const char* ToString(AnalysisStatus status);
