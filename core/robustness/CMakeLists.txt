@@ -32,7 +32,7 @@ if(GALATA_BUILD_TESTS)
   galata_add_test(NAME galata_robustness_unit_tests LABEL unit
     SOURCES tests/frequency_response_test.cpp tests/level_set_test.cpp tests/margins_test.cpp
             tests/disk_margin_test.cpp tests/hinf_norm_test.cpp tests/sensitivity_test.cpp
-            tests/singular_values_test.cpp ${_robustness_test_support}
+            tests/singular_values_test.cpp tests/extreme_loops_test.cpp ${_robustness_test_support}
     LIBS galata::robustness)
   galata_add_test(NAME galata_robustness_property_tests LABEL property
     SOURCES tests/robustness_property_test.cpp ${_robustness_test_support}

@@ -435,4 +435,18 @@ const StabilityCertificate& FrequencyEvaluator::Stability() const {
 
 const Eigen::VectorXcd& FrequencyEvaluator::Poles() const { return Stability().poles; }
 
+bool FrequencyEvaluator::NearPole(double frequency_rad_s) const {
+  const StabilityCertificate& s = Stability();
+  if (!s.ok) return false;
+  const Complex p = WorkingPoint(frequency_rad_s);
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (Eigen::Index i = 0; i < s.working_eigenvalues.size(); ++i) {
+    const Complex mu = s.working_eigenvalues(i);
+    const double bound = s.error_bounds(i) / (is_discrete() ? 1.0 : frequency_scale_);
+    if (std::abs(p - mu) <= std::max(bound, 4.0 * eps * std::max(std::abs(mu), std::abs(p))))
+      return true;
+  }
+  return false;
+}
+
 }  // namespace galata::robustness

@@ -1,6 +1,8 @@
 #include "galata/robustness/frequency_response.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -16,8 +18,7 @@ FrequencyResponseResult FrequencyResponse(const StateSpace& system,
   for (std::size_t k = 0; k < frequency_rad_s.size(); ++k) {
     if (!std::isfinite(frequency_rad_s[k]) || frequency_rad_s[k] < 0.0)
       throw std::invalid_argument("FrequencyResponse: frequency_rad_s[" + std::to_string(k) +
-                                  "] = " + std::to_string(frequency_rad_s[k]) +
-                                  " must be finite and non-negative");
+                                  "] must be finite and non-negative");
   }
   const FrequencyEvaluator evaluator(system);
   FrequencyResponseResult out;
@@ -27,7 +28,13 @@ FrequencyResponseResult FrequencyResponse(const StateSpace& system,
   out.response.reserve(frequency_rad_s.size());
   for (std::size_t k = 0; k < frequency_rad_s.size(); ++k) {
     out.response.push_back(evaluator.Evaluate(frequency_rad_s[k]));
-    if (!out.response.back().allFinite()) out.pole_hits.push_back(static_cast<int>(k));
+    // A frequency within a pole's error bound of a pole on the axis is a hit even when the
+    // rounding left the solve just short of singular (a huge finite value).
+    if (!out.response.back().allFinite() || evaluator.NearPole(frequency_rad_s[k])) {
+      out.response.back().setConstant(
+          std::complex<double>(std::numeric_limits<double>::infinity(), 0.0));
+      out.pole_hits.push_back(static_cast<int>(k));
+    }
   }
   const int p = system.num_outputs(), m = system.num_inputs();
   for (int i = 0; i < p; ++i) {
@@ -81,9 +88,12 @@ std::vector<double> UnwrapPhaseDeg(const std::vector<double>& principal_deg) {
 
 std::vector<double> LogSpace(double low_rad_s, double high_rad_s, int points) {
   if (!(low_rad_s > 0.0) || !(high_rad_s > low_rad_s) || !std::isfinite(high_rad_s) || points < 2)
-    throw std::invalid_argument("LogSpace: need 0 < low (" + std::to_string(low_rad_s) +
-                                ") < high (" + std::to_string(high_rad_s) +
-                                ") finite and points (" + std::to_string(points) + ") >= 2");
+  {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "LogSpace: need 0 < low (%.6g) < high (%.6g), finite, and points (%d) >= 2",
+                  low_rad_s, high_rad_s, points);
+    throw std::invalid_argument(buf);
+  }
   std::vector<double> w(static_cast<std::size_t>(points));
   const double a = std::log10(low_rad_s), b = std::log10(high_rad_s);
   for (int k = 0; k < points; ++k)

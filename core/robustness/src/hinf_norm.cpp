@@ -24,10 +24,14 @@ void HinfNormOptions::Validate() const {
   auto fail = [](const std::string& what) {
     throw std::invalid_argument("HinfNormOptions: " + what);
   };
-  if (!(relative_tolerance > 0.0) || !(relative_tolerance < 1.0))
-    fail("relative_tolerance must be in (0, 1), got " + std::to_string(relative_tolerance));
-  if (relative_tolerance < 4.0 * std::numeric_limits<double>::epsilon())
-    fail("relative_tolerance below 4 eps cannot be met in double precision");
+  if (!(relative_tolerance >= kMinRelativeTolerance) || !(relative_tolerance <= kMaxRelativeTolerance)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "relative_tolerance must be within [%.3g, %.3g] (4 eps, and a bracket that still "
+                  "deserves the name exact), got %.6g",
+                  kMinRelativeTolerance, kMaxRelativeTolerance, relative_tolerance);
+    fail(buf);
+  }
   if (max_iterations < 1) fail("max_iterations must be at least 1");
   for (std::size_t i = 0; i < initial_frequencies_rad_s.size(); ++i)
     if (!(initial_frequencies_rad_s[i] >= 0.0))

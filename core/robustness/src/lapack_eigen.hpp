@@ -12,9 +12,11 @@ struct Eigenvalues {
 // Eigenvalues of a general real matrix (DGEEV: balancing, Hessenberg reduction, QR).
 Eigenvalues GeneralEigenvalues(Eigen::MatrixXd matrix);
 
-// Eigenvalues with first-order error bounds (DGEEVX: permutation and scaling, reciprocal
-// condition numbers): bound_i = eps ||A_bal||_1 / rcond_i, and 0 for an eigenvalue the
-// permutation isolates (a diagonal entry, exact) or a 1 x 1 remaining block.
+// Eigenvalues with error bounds (DGEEVX: permutation and scaling, reciprocal condition
+// numbers): the first-order bound eps ||A_bal||_1 / rcond_i, raised to the spread of a
+// k-fold cluster where k computed values lie within ||A|| (m eps)^(1/k) of each other, never
+// above Elsner's bound; 0 for an eigenvalue the permutation isolates (a diagonal entry, exact)
+// or a 1 x 1 remaining block.
 struct ConditionedEigenvalues {
   Eigen::VectorXcd values;
   Eigen::VectorXd error_bounds;

@@ -427,13 +427,16 @@ Crossings RealAxisCrossings(const FrequencyEvaluator& g, const CrossingOptions& 
   roots.w.push_back(0.0);
   if (g.is_discrete()) roots.w.push_back(g.nyquist_rad_s());
   Crossings out = Finish(g, roots, true, false, 1.0, options);
-  // Drop points where G is not finite (a pole on the axis): no crossing is defined there.
+  // Drop points where G is not finite or that sit on a pole: no crossing is defined there.
   Crossings kept = out;
   kept.frequency_rad_s.clear();
   kept.residual.clear();
   for (std::size_t i = 0; i < out.frequency_rad_s.size(); ++i) {
     const Complex v = g.Evaluate(out.frequency_rad_s[i])(0, 0);
     if (!std::isfinite(v.real()) || !std::isfinite(v.imag()) || std::abs(v) > 1e300) continue;
+    // Within a pole's error bound of a pole on the axis (a sampled integrator's z = 1): the
+    // pole itself, not a crossing.
+    if (g.NearPole(out.frequency_rad_s[i])) continue;
     kept.frequency_rad_s.push_back(out.frequency_rad_s[i]);
     kept.residual.push_back(out.residual[i]);
   }

@@ -158,6 +158,22 @@ TEST(HinfNorm, RejectsToleranceOutsideWhatDoublesCanMeet) {
   EXPECT_THROW(HinfNorm(g, o), std::invalid_argument);
 }
 
+TEST(HinfNorm, ALooseToleranceIsRefusedRatherThanCalledExact) {
+  // At 0.9 the bracket [5.03, 9.55] was reported as exact.
+  HinfNormOptions o;
+  o.relative_tolerance = 0.9;
+  try {
+    o.Validate();
+    ADD_FAILURE() << "0.9 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("0.001"), std::string::npos) << e.what();
+  }
+  o.relative_tolerance = kMaxRelativeTolerance;
+  const HinfNormResult r = HinfNorm(FromTransferFunction({10.0}, {1.0, 3.0, 3.0, 1.0}), o);
+  ASSERT_TRUE(r.is_exact);
+  EXPECT_LE(r.upper_bound - r.lower_bound, kMaxRelativeTolerance * r.lower_bound * (1 + 1e-15));
+}
+
 TEST(GridPeak, IsALowerBoundThatNoLogarithmicGridLiftsToTheNormOfALag) {
   // 1/(s + 1) attains its norm only at w = 0, which no logarithmic grid contains.
   const StateSpace g = FromTransferFunction({1.0}, {1.0, 1.0});

@@ -42,6 +42,9 @@ class FrequencyEvaluator {
   // Eigenvalues of A, certified for stability (stability.hpp); computed on first use.
   const Eigen::VectorXcd& Poles() const;
   const StabilityCertificate& Stability() const;
+  // True when the frequency's point lies within a pole's error bound (stability.hpp) of that
+  // pole, or within rounding of it: G is infinite there or not meaningful to working precision.
+  bool NearPole(double frequency_rad_s) const;
 
   // The reduced realisation (H, B, C, D) with H upper Hessenberg, in working coordinates:
   // continuous, G(s) = C (p I - H)^-1 B + D at p = s / frequency_scale(); discrete, the delta

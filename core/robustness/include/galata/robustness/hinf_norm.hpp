@@ -16,13 +16,18 @@
 
 namespace galata::robustness {
 
+// The relative tolerances accepted: 4 eps (what double can meet) to 1e-3, so that a result
+// called exact is bracketed to at least 0.1 %.
+inline constexpr double kMinRelativeTolerance = 4.0 * 2.220446049250313e-16;
+inline constexpr double kMaxRelativeTolerance = 1e-3;
+
 struct HinfNormOptions {
   double relative_tolerance = 1e-12;
   int max_iterations = 50;
   LevelSetMethod method = LevelSetMethod::kAuto;
   // Frequencies tried before the first level-set step (e.g. a refined grid peak).
   std::vector<double> initial_frequencies_rad_s;
-  void Validate() const;  // throws std::invalid_argument naming the field
+  void Validate() const;  // throws std::invalid_argument naming the field and the range
 };
 
 struct HinfNormResult {
@@ -41,7 +46,9 @@ struct HinfNormResult {
   int evaluations = 0;        // frequency-wise evaluations
   std::string method;         // "level_set/<crossing method>"
   int eigenproblem_size = 0;  // of the last level-set step
-  bool is_exact = false;      // true when converged: an exact bracket, not a grid bound
+  // True when converged: a certified bracket [lower_bound, upper_bound] whose relative width
+  // is the tolerance, at most kMaxRelativeTolerance; never a grid bound.
+  bool is_exact = false;
   std::string note;
 };
 

@@ -5,7 +5,9 @@
 // scaling by powers of two, both exact). An eigenvalue that the permutation isolates is a
 // diagonal entry of the permuted matrix and carries no error; every other eigenvalue i
 // carries the first-order error bound eps ||A_bal||_1 / s_i of the LAPACK Users' Guide
-// (section 4.8), s_i its reciprocal condition number. A verdict is given only where the bounds
+// (section 4.8), s_i its reciprocal condition number, raised to the spread of a cluster of
+// computed eigenvalues (a k-fold defective eigenvalue splits by about ||A|| eps^(1/k)) and
+// capped by Elsner's bound on the spectral variation. A verdict is given only where the bounds
 // decide it: stable when every eigenvalue is inside the stability region by more than its
 // bound, unstable when one is outside by more than its bound, on the boundary when one sits
 // exactly on it with a zero bound; otherwise floating point cannot decide, and says so.
