@@ -6,6 +6,7 @@ add_library(galata_core
   src/integrators.cpp
   src/jacobian.cpp
   src/errors.cpp
+  src/format.cpp
   src/state_space.cpp
   src/modal.cpp
 )

@@ -1,6 +1,11 @@
 #include "cli_common.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -32,6 +37,58 @@ GlobalOptions& Globals() {
   return g;
 }
 
+namespace {
+std::string& FailureReason() {
+  static std::string reason;
+  return reason;
+}
+}  // namespace
+
+int ComputationFailed(const std::string& reason) {
+  FailureReason() = reason;
+  return kExitComputationFailure;
+}
+
+std::string CsvRow(const std::vector<std::string>& fields) {
+  std::string row;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::string& f = fields[i];
+    if (i) row += ',';
+    if (f.find_first_of(",\"\r\n") == std::string::npos) {
+      row += f;
+      continue;
+    }
+    row += '"';
+    for (char ch : f) row += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    row += '"';
+  }
+  return row + "\n";
+}
+
+std::string CsvNum(double v) { return std::isnan(v) ? std::string() : Num(v, 17); }
+std::string CsvBool(bool b) { return b ? "true" : "false"; }
+
+std::string JoinNotes(const std::vector<std::string>& notes) {
+  std::string out;
+  for (const auto& n : notes) out += (out.empty() ? "" : " | ") + n;
+  return out;
+}
+
+void RequireWritableOutput(const std::string& option, const std::string& path,
+                           const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& input : inputs)
+    if (fs::exists(path, ec) && fs::equivalent(path, input, ec))
+      throw UsageError(option + ": " + path + " is the input file " + input + "; write elsewhere");
+  if (fs::is_directory(path, ec)) throw UsageError(option + ": " + path + " is a directory");
+  const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw UsageError(option + ": cannot write " + path + ": the folder " + parent.string() + " does not exist");
+  if (::access(parent.c_str(), W_OK) != 0 || (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0))
+    throw UsageError(option + ": cannot write " + path + ": " + std::strerror(errno));
+}
+
 int Run(CLI::App& app, int argc, char** argv, const std::vector<Command>& commands) {
   const std::string name = app.get_name();
   auto fail = [&](const std::string& what, int code) {
@@ -49,8 +106,19 @@ int Run(CLI::App& app, int argc, char** argv, const std::vector<Command>& comman
     for (const auto& c : commands) {
       if (c.app && c.app->parsed()) {
         std::ostringstream out;
-        const int code = c.run(out);
+        FailureReason().clear();
+        int code = c.run(out);
+        errno = 0;
         std::cout << out.str() << std::flush;
+        if (!std::cout)
+          return fail(std::string("could not write the result to standard output: ") +
+                          (errno ? std::strerror(errno) : "the stream is closed or full"),
+                      kExitComputationFailure);
+        if (code == kExitComputationFailure)
+          std::cerr << name << ": "
+                    << (FailureReason().empty() ? "the computation failed (no reason was recorded)"
+                                                : FailureReason())
+                    << "\n";
         return code;
       }
     }
@@ -74,7 +142,7 @@ void PrintKeyValues(std::ostream& os, const std::vector<std::pair<std::string, s
 }
 
 std::string Num(double v, int significant) {
-  if (std::isnan(v)) return "nan";
+  if (std::isnan(v)) return "n/a";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", significant, v);

@@ -37,6 +37,10 @@ struct GlobalOptions {
 };
 GlobalOptions& Globals();
 
+// A computation that failed (exit 1): the reason goes to stderr after the command's output,
+// whatever the format. Every exit 1 goes through here.
+int ComputationFailed(const std::string& reason);
+
 // A subcommand and what it does once parsed. `run` writes its whole result to `out` and
 // returns the exit code.
 struct Command {
@@ -46,12 +50,27 @@ struct Command {
 
 // Parses and runs: parse errors, UsageError, std::invalid_argument and std::domain_error give
 // exit 2; other exceptions exit 1. Output is buffered and written only when the command
-// returns, so an error never leaves a partial result on stdout.
+// returns, so an error never leaves a partial result on stdout; a failed write (a full disk,
+// a closed stdout) exits 1 with the reason.
 int Run(CLI::App& app, int argc, char** argv, const std::vector<Command>& commands);
 
 // Table printing: two columns, left-aligned names.
 void PrintKeyValues(std::ostream& os, const std::vector<std::pair<std::string, std::string>>& rows);
+// A number for a table: its significant digits, "inf", or "n/a" for a value not computed.
 std::string Num(double v, int significant = 10);
 nlohmann::json JsonNumber(double v);  // null for NaN/Inf (JSON has no infinity)
+
+// CSV (RFC 4180): one row, quoting a field that holds a comma, a quote or a line break;
+// numbers at 17 digits, empty for a value not computed.
+std::string CsvRow(const std::vector<std::string>& fields);
+std::string CsvNum(double v);
+std::string CsvBool(bool b);
+// Notes joined into one field.
+std::string JoinNotes(const std::vector<std::string>& notes);
+
+// Refuses to write onto an input file and checks that `path` can be created, before any work:
+// both are usage errors naming the option.
+void RequireWritableOutput(const std::string& option, const std::string& path,
+                           const std::vector<std::string>& inputs);
 
 }  // namespace galata::cli

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "capabilities.hpp"
+#include "galata/core/atmosphere.hpp"
 #include "galata/core/units.hpp"
 #include "galata/models/aircraft_modes.hpp"
 #include "galata/models/model_file.hpp"
@@ -43,12 +44,24 @@ void AddFlightOptions(CLI::App* app, FlightOptions& o) {
 TrimProblem MakeProblem(const AircraftModel& model, const FlightOptions& o) {
   const auto& fc = model.flight_condition;
   const double h = o.altitude_m ? RequireFinite("--altitude-m", *o.altitude_m) : fc.altitude_m;
+  if (!(h >= ussa1976::kMinimumGeometricAltitude_m && h <= ussa1976::kMaximumGeometricAltitude_m))
+    throw UsageError(std::string(o.altitude_m ? "--altitude-m" : o.model + ": flight_condition altitude") + ": " + Num(h, 6) +
+                     " m is outside the standard atmosphere [" + Num(ussa1976::kMinimumGeometricAltitude_m, 6) + ", " +
+                     Num(ussa1976::kMaximumGeometricAltitude_m, 6) + "] m");
   double v = fc.airspeed_m_s;
-  if (o.airspeed_m_s) v = RequireFinite("--airspeed-m-s", *o.airspeed_m_s);
-  if (o.mach) v = RequireFinite("--mach", *o.mach) * ussa1976::At(h).speed_of_sound_m_s;
-  if (!(v > 0.0)) throw UsageError("the airspeed must be positive");
+  if (o.airspeed_m_s) {
+    v = RequireFinite("--airspeed-m-s", *o.airspeed_m_s);
+    if (!(v > 0.0)) throw UsageError("--airspeed-m-s: must be positive, got " + Num(v, 6));
+  }
+  if (o.mach) {
+    const double mach = RequireFinite("--mach", *o.mach);
+    if (!(mach > 0.0)) throw UsageError("--mach: must be positive, got " + Num(mach, 6));
+    v = mach * ussa1976::At(h).speed_of_sound_m_s;
+  }
   const double gamma = o.flight_path_angle_deg ? DegreesToRadians(RequireFinite("--flight-path-angle-deg", *o.flight_path_angle_deg))
                                                : fc.flight_path_angle_rad;
+  if (o.flight_path_angle_deg && !(std::abs(*o.flight_path_angle_deg) < 90.0))
+    throw UsageError("--flight-path-angle-deg: must lie within (-90, 90) deg, got " + Num(*o.flight_path_angle_deg, 6));
   Manoeuvre man = Manoeuvre::kStraight;
   double parameter = 0.0;
   if (o.bank_deg) {
@@ -65,7 +78,7 @@ TrimProblem MakeProblem(const AircraftModel& model, const FlightOptions& o) {
   }
   TrimProblem p = TrimProblem::Make(model, man, h, v, gamma, parameter);
   p.tolerance = RequireFinite("--tolerance", o.tolerance);
-  if (!(p.tolerance > 0.0)) throw UsageError("--tolerance: must be positive");
+  if (!(p.tolerance > 0.0)) throw UsageError("--tolerance: must be positive, got " + Num(p.tolerance, 6));
   p.Validate();
   return p;
 }
@@ -235,8 +248,8 @@ Command AttachLinearize(CLI::App& parent) {
               if (fd && ad) {
                 const LinearizationComparison c = CompareLinearizations(*fd, *ad);
                 out << "\nautodiff vs central differences: max |difference| " << Num(c.max_abs_difference, 3)
-                    << ", max relative " << Num(c.max_rel_difference, 3) << ", worst " << Num(c.max_ratio_to_estimate, 3)
-                    << " x the FD error estimate at " << c.worst_entry << " -> "
+                    << ", max relative to its row's largest entry " << Num(c.max_rel_difference, 3) << ", worst "
+                    << Num(c.max_ratio_to_estimate, 3) << " x the FD error estimate at " << c.worst_entry << " -> "
                     << (c.within_estimate ? "agree within the estimate" : "DISAGREE beyond the estimate") << "\n";
               }
             }
@@ -305,12 +318,21 @@ Command AttachModes(CLI::App& parent) {
   auto gain = std::make_shared<double>(1.0);
   AddFlightOptions(app, *o);
   AddFormatOption(app, *format, {"table", "json"}, "table");
-  app->add_option("--write-system", *write, "Write the longitudinal or lateral model as a system file");
-  app->add_option("--axis", *axis, "Which subsystem --write-system writes")->check(CLI::IsMember({"longitudinal", "lateral"}))->capture_default_str();
-  app->add_option("--inputs", *inputs, "Inputs to keep in the written system (default: all)")->delimiter(',');
-  app->add_option("--outputs", *outputs, "States to keep as outputs in the written system (default: all)")->delimiter(',');
-  app->add_option("--gain", *gain, "Multiply the written system's inputs by this gain (a loop gain)")->capture_default_str();
+  auto* write_option = app->add_option("--write-system", *write, "Write the longitudinal or lateral model as a system file");
+  // The options that shape the written system mean nothing without it: refused, not ignored.
+  app->add_option("--axis", *axis, "Which subsystem --write-system writes")
+      ->check(CLI::IsMember({"longitudinal", "lateral"}))
+      ->capture_default_str()
+      ->needs(write_option);
+  app->add_option("--inputs", *inputs, "Inputs to keep in the written system (default: all)")->delimiter(',')->needs(write_option);
+  app->add_option("--outputs", *outputs, "States to keep as outputs in the written system (default: all)")
+      ->delimiter(',')
+      ->needs(write_option);
+  app->add_option("--gain", *gain, "Multiply the written system's inputs by this gain (a loop gain)")
+      ->capture_default_str()
+      ->needs(write_option);
   return {app, [=](std::ostream& out) {
+            if (!write->empty()) RequireWritableOutput("--write-system", *write, {o->model});
             AircraftModel model;
             const TrimPoint t = RequireTrim(*o, model);
             const Linearization lin = Linearize(model, FlightStateAt(t), FlightInputsAt(t), LinearizationMethod::kAutodiff);
@@ -363,11 +385,9 @@ Command AttachTrim(CLI::App& parent, bool as_subcommand) {
             const TrimResult t = RunTrim(*o, model);
             if (ParseFormat(*format) == Format::kJson) out << TrimJson(t).dump(2) << "\n";
             else PrintTrimTable(out, t);
-            if (!t.trimmed()) {
-              std::cerr << "did not trim: " << ToString(t.solve.status) << " (" << t.solve.native_status << "): "
-                        << t.solve.message << "\n";
-              return kExitComputationFailure;
-            }
+            if (!t.trimmed())
+              return ComputationFailed("did not trim: " + std::string(ToString(t.solve.status)) + " (" + t.solve.native_status +
+                                       "): " + t.solve.message);
             return kExitSuccess;
           }};
 }

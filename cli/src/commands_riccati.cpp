@@ -88,10 +88,9 @@ Command AttachRiccati(CLI::App& parent) {
               PrintEvidence(out, r);
               if (r.solution) PrintMatrix(out, "X", *r.solution);
             }
-            if (!r.solved()) {
-              std::cerr << "no stabilising solution accepted: " << riccati::ToString(r.status) << ": " << r.message << "\n";
-              return kExitComputationFailure;
-            }
+            if (!r.solved())
+              return ComputationFailed("no stabilising solution accepted: " + std::string(riccati::ToString(r.status)) + ": " +
+                                       r.message);
             return kExitSuccess;
           }};
 }
@@ -121,10 +120,9 @@ Command AttachLqr(CLI::App& parent) {
                 out << "pole " << Num(r.closed_loop_poles(i).real(), 10) << " " << (r.closed_loop_poles(i).imag() < 0 ? "-" : "+")
                     << " " << Num(std::abs(r.closed_loop_poles(i).imag()), 10) << "j\n";
             }
-            if (!r.solved()) {
-              std::cerr << "no stabilising solution accepted: " << riccati::ToString(r.riccati.status) << ": " << r.riccati.message << "\n";
-              return kExitComputationFailure;
-            }
+            if (!r.solved())
+              return ComputationFailed("no stabilising solution accepted: " + std::string(riccati::ToString(r.riccati.status)) +
+                                       ": " + r.riccati.message);
             return kExitSuccess;
           }};
 }

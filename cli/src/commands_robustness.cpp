@@ -25,7 +25,7 @@ using namespace galata::robustness;
 
 struct BandOptions {
   std::optional<double> from_rad_s, to_rad_s;
-  int points = 200;
+  double points = 200;  // read as a number so that 1e3 is accepted; must be a whole number
 };
 
 void AddBandOptions(CLI::App* app, BandOptions& b) {
@@ -33,7 +33,7 @@ void AddBandOptions(CLI::App* app, BandOptions& b) {
                   "Lowest frequency, rad/s (default: a decade below the slowest mode's natural frequency; 1e-2 without modes)");
   app->add_option("--to-rad-s", b.to_rad_s,
                   "Highest frequency, rad/s (default: a decade above the fastest mode; 1e2 without modes; at most pi/Ts)");
-  app->add_option("--points", b.points, "Logarithmically spaced points")->check(CLI::Range(2, 1000000))->capture_default_str();
+  app->add_option("--points", b.points, "Logarithmically spaced points, 2 to 1000000")->capture_default_str();
 }
 
 // The default band is MakeFrequencyGrid's: one decade beyond the extreme natural frequencies of
@@ -50,7 +50,9 @@ std::vector<double> Band(const StateSpace& s, const BandOptions& b) {
                                 : ")"));
   if (s.is_discrete() && hi > std::numbers::pi / s.sample_time_s * (1 + 1e-12))
     throw UsageError("--to-rad-s exceeds the Nyquist frequency pi / Ts = " + Num(std::numbers::pi / s.sample_time_s, 6));
-  return LogSpace(lo, hi, b.points);
+  if (!(b.points >= 2 && b.points <= 1e6) || b.points != std::floor(b.points))
+    throw UsageError("--points: must be a whole number from 2 to 1000000, got " + Num(b.points, 10));
+  return LogSpace(lo, hi, static_cast<int>(b.points));
 }
 
 std::string Name(const std::vector<std::string>& names, int i, const char* prefix) {
@@ -85,26 +87,40 @@ nlohmann::json SearchJson(const solver_nlopt::PeakSearchResult& r) {
   return {{"grid", PeakJson(r.grid)}, {"refined", PeakJson(r.refined)}, {"exact", HinfJson(r.exact)}, {"reported", PeakJson(r.peak)}};
 }
 
-std::string Db(double v) { return std::isfinite(v) ? Num(20.0 * std::log10(v), 5) + " dB" : "inf"; }
-
-// One CSV row (RFC 4180): a field holding a comma, a quote or a line break is quoted.
-std::string CsvRow(const std::vector<std::string>& fields) {
-  std::string row;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string& f = fields[i];
-    if (i) row += ',';
-    if (f.find_first_of(",\"\r\n") == std::string::npos) {
-      row += f;
-      continue;
-    }
-    row += '"';
-    for (char c : f) row += c == '"' ? std::string("\"\"") : std::string(1, c);
-    row += '"';
-  }
-  return row + "\n";
+// A frequency for a table: "inf (w -> inf)" for a crossover or peak approached at infinity.
+std::string Freq(double w, int significant) {
+  return std::isinf(w) ? std::string("inf (w -> inf)") : Num(w, significant);
 }
-std::string CsvNum(double v) { return Num(v, 17); }
-std::string CsvBool(bool b) { return b ? "true" : "false"; }
+
+// The closed loop's stability as the tables print it.
+std::string ClosedLoop(StabilityVerdict v, AnalysisStatus status = AnalysisStatus::kConverged) {
+  if (status == AnalysisStatus::kIllPosed) return "not well posed (1 + D singular)";
+  switch (v) {
+    case StabilityVerdict::kStable:
+      return "stable";
+    case StabilityVerdict::kUnstable:
+      return "UNSTABLE";
+    case StabilityVerdict::kOnBoundary:
+      return "NOT asymptotically stable (a pole on the boundary)";
+    case StabilityVerdict::kNotCertified:
+      break;
+  }
+  return "stability NOT CERTIFIED";
+}
+
+// The closed loop's stability for CSV and JSON: not_well_posed when there is no closed loop.
+std::string StabilityField(AnalysisStatus status, StabilityVerdict v) {
+  return status == AnalysisStatus::kIllPosed ? "not_well_posed" : ToString(v);
+}
+
+// A complex number for a table, without NaN: n/a when not computed, inf for an infinite gain.
+std::string ComplexText(std::complex<double> z, int significant) {
+  if (std::isnan(z.real()) || std::isnan(z.imag())) return "n/a";
+  if (std::isinf(z.real()) || std::isinf(z.imag())) return "inf";
+  return Num(z.real(), significant) + (z.imag() < 0 ? " - " : " + ") + Num(std::abs(z.imag()), significant) + "j";
+}
+
+std::string Db(double v) { return std::isfinite(v) ? Num(20.0 * std::log10(v), 5) + " dB" : "inf"; }
 
 Command AttachFreqresp(CLI::App& parent) {
   auto* app = parent.add_subcommand("freqresp", "Frequency response G(jw) by one Hessenberg reduction (Laub 1981)");
@@ -138,18 +154,26 @@ Command AttachFreqresp(CLI::App& parent) {
               out << j.dump(2) << "\n";
               return kExitSuccess;
             }
+            // Every row says whether its frequency fell on a pole and how the values came about.
             const char sep = f == Format::kCsv ? ',' : ' ';
+            const int digits = f == Format::kCsv ? 17 : 6;
+            std::vector<bool> hit(r.frequency_rad_s.size(), false);
+            for (int k : r.pole_hits) hit[static_cast<std::size_t>(k)] = true;
             out << "frequency_rad_s";
             for (const auto& c : r.channels) {
               const std::string n = Name(s.outputs, c.output, "y") + "/" + Name(s.inputs, c.input, "u");
               out << sep << n << ":magnitude_db" << sep << n << ":phase_deg";
             }
-            out << "\n";
+            out << sep << "pole_hit" << sep << "method\n";
             for (std::size_t k = 0; k < r.frequency_rad_s.size(); ++k) {
-              out << Num(r.frequency_rad_s[k], f == Format::kCsv ? 17 : 6);
-              for (const auto& c : r.channels)
-                out << sep << Num(c.magnitude_db[k], f == Format::kCsv ? 17 : 6) << sep << Num(c.phase_deg[k], f == Format::kCsv ? 17 : 6);
-              out << "\n";
+              out << Num(r.frequency_rad_s[k], digits);
+              for (const auto& c : r.channels) {
+                // At a pole the magnitude is infinite and the phase undefined.
+                const double phase = hit[k] ? std::numeric_limits<double>::quiet_NaN() : c.phase_deg[k];
+                out << sep << Num(c.magnitude_db[k], digits) << sep
+                    << (f == Format::kCsv ? CsvNum(phase) : Num(phase, digits));
+              }
+              out << sep << (hit[k] ? "true" : "false") << sep << r.method << "\n";
             }
             return kExitSuccess;
           }};
@@ -177,7 +201,8 @@ Command AttachMargins(CLI::App& parent) {
                                              {"frequency_rad_s", JsonNumber(g.frequency_rad_s)}, {"kind", ToString(g.kind)}});
               j["phase_margins"] = nlohmann::json::array();
               for (const auto& p : r.phase_margins)
-                j["phase_margins"].push_back({{"value_deg", p.value_deg}, {"frequency_rad_s", p.frequency_rad_s},
+                j["phase_margins"].push_back({{"value_deg", p.value_deg}, {"frequency_rad_s", JsonNumber(p.frequency_rad_s)},
+                                              {"at_infinite_frequency", std::isinf(p.frequency_rad_s)},
                                               {"delay_margin_s", JsonNumber(p.delay_margin_s)}});
               j["gain_margin"] = JsonNumber(r.gain_margin);
               j["gain_margin_db"] = JsonNumber(r.gain_margin_db);
@@ -188,36 +213,51 @@ Command AttachMargins(CLI::App& parent) {
               j["phase_margin_frequency_rad_s"] = JsonNumber(r.phase_margin_frequency_rad_s);
               j["delay_margin_s"] = JsonNumber(r.delay_margin_s);
               j["closed_loop_stable"] = r.closed_loop_stable;
+              j["closed_loop_stability"] = StabilityField(r.status, r.closed_loop_stability);
+              j["delay_margin_frequency_rad_s"] = JsonNumber(r.delay_margin_frequency_rad_s);
+              j["unit_gain_everywhere"] = r.unit_gain_everywhere;
               j["method"] = r.method;
               j["notes"] = r.notes;
               j["infinite_values_are_null"] = true;
               out << j.dump(2) << "\n";
-              return IsSuccess(r.status) ? kExitSuccess : kExitComputationFailure;
-            }
-            if (f == Format::kCsv) {
-              out << "kind,value,value_db,frequency_rad_s,delay_margin_s\n";
+            } else if (f == Format::kCsv) {
+              // One row per margin, each with the status and the evidence; one row "none" when
+              // there is no crossover at all, so that the status is never lost.
+              out << CsvRow({"status", "closed_loop_stability", "kind", "value", "value_db", "frequency_rad_s",
+                             "delay_margin_s", "method", "notes"});
+              const std::string status = ToString(r.status), cl = StabilityField(r.status, r.closed_loop_stability),
+                                notes = JoinNotes(r.notes);
               for (const auto& g : r.gain_margins)
-                out << "gain_" << ToString(g.kind) << "," << Num(g.value, 17) << "," << Num(g.value_db, 17) << "," << Num(g.frequency_rad_s, 17) << ",\n";
+                out << CsvRow({status, cl, std::string("gain_") + ToString(g.kind), CsvNum(g.value), CsvNum(g.value_db),
+                               CsvNum(g.frequency_rad_s), "", r.method, notes});
               for (const auto& p : r.phase_margins)
-                out << "phase_deg," << Num(p.value_deg, 17) << ",," << Num(p.frequency_rad_s, 17) << "," << Num(p.delay_margin_s, 17) << "\n";
-              return IsSuccess(r.status) ? kExitSuccess : kExitComputationFailure;
+                out << CsvRow({status, cl, "phase_deg", CsvNum(p.value_deg), "", CsvNum(p.frequency_rad_s),
+                               CsvNum(p.delay_margin_s), r.method, notes});
+              if (std::isfinite(r.delay_margin_s) && std::isinf(r.delay_margin_frequency_rad_s) && r.phase_margins.empty())
+                out << CsvRow({status, cl, "delay_s", CsvNum(r.delay_margin_s), "", CsvNum(r.delay_margin_frequency_rad_s),
+                               CsvNum(r.delay_margin_s), r.method, notes});
+              if (r.gain_margins.empty() && r.phase_margins.empty() && !std::isfinite(r.delay_margin_s))
+                out << CsvRow({status, cl, "none", "", "", "", "", r.method, notes});
+            } else {
+              out << "status " << ToString(r.status) << "; closed loop " << ClosedLoop(r.closed_loop_stability, r.status) << "\n";
+              out << "gain margins (every phase crossover):\n";
+              if (r.gain_margins.empty()) out << "  none: no phase crossover, the gain margin is infinite\n";
+              for (const auto& g : r.gain_margins)
+                out << "  " << ToString(g.kind) << "  " << Num(g.value, 8) << " (" << Num(g.value_db, 6) << " dB) at "
+                    << Freq(g.frequency_rad_s, 8) << " rad/s\n";
+              out << "phase margins (every gain crossover):\n";
+              if (r.phase_margins.empty()) out << "  none: no gain crossover, the phase margin is infinite\n";
+              for (const auto& p : r.phase_margins)
+                out << "  " << Num(p.value_deg, 8) << " deg at " << Freq(p.frequency_rad_s, 8) << " rad/s, delay margin "
+                    << Num(p.delay_margin_s, 8) << " s\n";
+              out << "governing: gain margin " << Num(r.gain_margin, 8) << " (" << Db(r.gain_margin) << "), phase margin "
+                  << Num(r.phase_margin_deg, 8) << " deg, delay margin " << Num(r.delay_margin_s, 8) << " s\n";
+              out << "method: " << (r.method.empty() ? "none (the loop was refused before any crossover was sought)" : r.method)
+                  << "\n";
+              for (const auto& n : r.notes) out << "note: " << n << "\n";
             }
-            out << "status " << ToString(r.status) << "; closed loop " << (r.closed_loop_stable ? "stable" : "UNSTABLE") << "\n";
-            out << "gain margins (every phase crossover):\n";
-            if (r.gain_margins.empty()) out << "  none: no phase crossover, the gain margin is infinite\n";
-            for (const auto& g : r.gain_margins)
-              out << "  " << ToString(g.kind) << "  " << Num(g.value, 8) << " (" << Num(g.value_db, 6) << " dB) at "
-                  << Num(g.frequency_rad_s, 8) << " rad/s\n";
-            out << "phase margins (every gain crossover):\n";
-            if (r.phase_margins.empty()) out << "  none: no gain crossover, the phase margin is infinite\n";
-            for (const auto& p : r.phase_margins)
-              out << "  " << Num(p.value_deg, 8) << " deg at " << Num(p.frequency_rad_s, 8) << " rad/s, delay margin "
-                  << Num(p.delay_margin_s, 8) << " s\n";
-            out << "governing: gain margin " << Num(r.gain_margin, 8) << " (" << Db(r.gain_margin) << "), phase margin "
-                << Num(r.phase_margin_deg, 8) << " deg, delay margin " << Num(r.delay_margin_s, 8) << " s\n";
-            out << "method: " << r.method << "\n";
-            for (const auto& n : r.notes) out << "note: " << n << "\n";
-            return IsSuccess(r.status) ? kExitSuccess : kExitComputationFailure;
+            return IsSuccess(r.status) ? kExitSuccess
+                                       : ComputationFailed("margins: " + std::string(ToString(r.status)) + ": " + JoinNotes(r.notes));
           }};
 }
 
@@ -229,9 +269,11 @@ nlohmann::json DiskJson(const DiskMarginResult& d) {
           {"phase_margin_deg", JsonNumber(d.phase_margin_deg)},
           {"frequency_rad_s", JsonNumber(d.frequency_rad_s)},
           {"perturbation", {{"re", JsonNumber(d.f0.real())}, {"im", JsonNumber(d.f0.imag())}}},
+          {"perturbation_is_infinite", std::isinf(d.f0.real())},
           {"delta0", {{"re", JsonNumber(d.delta0.real())}, {"im", JsonNumber(d.delta0.imag())}}},
           {"peak", JsonNumber(d.peak)},
           {"closed_loop_stable", d.closed_loop_stable},
+          {"closed_loop_stability", StabilityField(d.status, d.closed_loop_stability)},
           {"evidence", HinfJson(d.norm)},
           {"note", d.note}};
 }
@@ -242,27 +284,41 @@ Command AttachDiskmargin(CLI::App& parent) {
   auto skew = std::make_shared<double>(0.0);
   auto format = std::make_shared<std::string>();
   app->add_option("--system", *path, "Open-loop system file (YAML)")->required();
-  app->add_option("--skew", *skew, "Skew sigma: 0 balanced, +1 gain increase only (1/M_S), -1 (1/M_T)")->capture_default_str();
+  app->add_option("--skew", *skew, "Skew sigma within [-1000, 1000]: 0 balanced, +1 gain increase only (1/M_S), -1 (1/M_T)")
+      ->capture_default_str();
   AddFormatOption(app, *format, {"table", "json", "csv"}, "table");
   return {app, [=](std::ostream& out) {
-            const StateSpace s = LoadSystemFile(*path);
             RequireFinite("--skew", *skew);
+            if (!(std::abs(*skew) <= kMaxAbsSkew))
+              throw UsageError("--skew: must lie within [-" + Num(kMaxAbsSkew, 6) + ", " + Num(kMaxAbsSkew, 6) +
+                               "] (beyond, the disk is a half-plane to within 1e-3 and the computation loses more "
+                               "than three digits), got " + Num(*skew, 6));
+            const StateSpace s = LoadSystemFile(*path);
+            if (s.num_inputs() != s.num_outputs())
+              throw UsageError(*path + ": a loop transfer must be square, found " + std::to_string(s.num_outputs()) + " outputs x " +
+                               std::to_string(s.num_inputs()) + " inputs");
             std::vector<DiskMarginResult> results;
             if (s.num_inputs() == 1 && s.num_outputs() == 1) results.push_back(DiskMargin(s, *skew));
             else results = LoopAtATimeDiskMargins(s, *skew);
-            bool ok = true;
-            for (const auto& d : results) ok = ok && IsSuccess(d.status);
+            std::string failures;
+            for (std::size_t k = 0; k < results.size(); ++k)
+              if (!IsSuccess(results[k].status))
+                failures += (failures.empty() ? "" : "; ") + std::string(results.size() > 1 ? "loop " + Name(s.inputs, static_cast<int>(k), "u") + ": " : "") +
+                            ToString(results[k].status) + (results[k].note.empty() ? "" : ": " + results[k].note);
+            const int code = failures.empty() ? kExitSuccess : ComputationFailed("diskmargin: " + failures);
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {  // one row per loop (one row for a SISO loop)
               out << CsvRow({"loop", "status", "skew", "alpha", "gain_min", "gain_max", "phase_margin_deg", "frequency_rad_s",
-                             "perturbation_re", "perturbation_im", "closed_loop_stable"});
+                             "perturbation_re", "perturbation_im", "closed_loop_stable", "closed_loop_stability", "method",
+                             "exact", "note"});
               for (std::size_t k = 0; k < results.size(); ++k) {
                 const auto& d = results[k];
                 out << CsvRow({Name(s.inputs, static_cast<int>(k), "u"), ToString(d.status), CsvNum(d.skew), CsvNum(d.alpha),
                                CsvNum(d.gain_min), CsvNum(d.gain_max), CsvNum(d.phase_margin_deg), CsvNum(d.frequency_rad_s),
-                               CsvNum(d.f0.real()), CsvNum(d.f0.imag()), CsvBool(d.closed_loop_stable)});
+                               CsvNum(d.f0.real()), CsvNum(d.f0.imag()), CsvBool(d.closed_loop_stable),
+                               StabilityField(d.status, d.closed_loop_stability), d.norm.method, CsvBool(d.norm.is_exact), d.note});
               }
-              return ok ? kExitSuccess : kExitComputationFailure;
+              return code;
             }
             if (f == Format::kJson) {
               if (results.size() == 1) {
@@ -278,21 +334,26 @@ Command AttachDiskmargin(CLI::App& parent) {
                 j["note"] = "each loop broken with the others closed: optimistic for simultaneous variations in all loops";
                 out << j.dump(2) << "\n";
               }
-              return ok ? kExitSuccess : kExitComputationFailure;
+              return code;
             }
             for (std::size_t k = 0; k < results.size(); ++k) {
               const auto& d = results[k];
               if (results.size() > 1) out << "loop " << Name(s.inputs, static_cast<int>(k), "u") << " (others closed)\n";
-              PrintKeyValues(out, {{"status", ToString(d.status)},
-                                   {"skew", Num(d.skew, 6)},
-                                   {"alpha (disk size)", Num(d.alpha, 8)},
-                                   {"gain range", "[" + Num(d.gain_min, 8) + ", " + Num(d.gain_max, 8) + "]"},
-                                   {"phase margin", "+/- " + Num(d.phase_margin_deg, 8) + " deg"},
-                                   {"critical frequency", Num(d.frequency_rad_s, 8) + " rad/s"},
-                                   {"perturbation f0", Num(d.f0.real(), 8) + (d.f0.imag() < 0 ? " - " : " + ") + Num(std::abs(d.f0.imag()), 8) + "j"},
-                                   {"evidence", d.norm.method + (d.norm.is_exact ? " (exact)" : " (bound)")}});
+              std::vector<std::pair<std::string, std::string>> rows = {
+                  {"status", ToString(d.status)},
+                  {"closed loop", ClosedLoop(d.closed_loop_stability, d.status)},
+                  {"skew", Num(d.skew, 6)},
+                  {"alpha (disk size)", Num(d.alpha, 8)},
+                  {"gain range", "[" + Num(d.gain_min, 8) + ", " + Num(d.gain_max, 8) + "]"},
+                  {"phase margin", "+/- " + Num(d.phase_margin_deg, 8) + " deg"},
+                  {"critical frequency", Freq(d.frequency_rad_s, 8) + " rad/s"},
+                  {"perturbation f0", ComplexText(d.f0, 8)},
+                  {"evidence", d.norm.method.empty() ? std::string("none")
+                                                     : d.norm.method + (d.norm.is_exact ? " (exact)" : " (bound)")}};
+              if (!d.note.empty()) rows.push_back({"note", d.note});
+              PrintKeyValues(out, rows);
             }
-            return ok ? kExitSuccess : kExitComputationFailure;
+            return code;
           }};
 }
 
@@ -302,23 +363,27 @@ Command AttachHinfnorm(CLI::App& parent) {
   auto tolerance = std::make_shared<double>(1e-12);
   auto format = std::make_shared<std::string>();
   app->add_option("--system", *path, "System file (YAML)")->required();
-  app->add_option("--tolerance", *tolerance, "Relative tolerance")->capture_default_str();
+  app->add_option("--tolerance", *tolerance, "Relative width of the certified bracket, within [8.9e-16, 1e-3]")->capture_default_str();
   AddFormatOption(app, *format, {"table", "json", "csv"}, "table");
   return {app, [=](std::ostream& out) {
-            const StateSpace s = LoadSystemFile(*path);
             HinfNormOptions o;
             o.relative_tolerance = RequireFinite("--tolerance", *tolerance);
-            o.Validate();
+            if (!(o.relative_tolerance >= kMinRelativeTolerance && o.relative_tolerance <= kMaxRelativeTolerance))
+              throw UsageError("--tolerance: must lie within [" + Num(kMinRelativeTolerance, 3) + ", " + Num(kMaxRelativeTolerance, 3) +
+                               "] (4 eps, and a bracket that still deserves the name exact), got " + Num(o.relative_tolerance, 6));
+            const StateSpace s = LoadSystemFile(*path);
             const auto start = std::chrono::steady_clock::now();
             const HinfNormResult r = HinfNorm(s, o);
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {
               std::vector<std::string> header = {"status", "norm", "frequency_rad_s", "lower_bound", "upper_bound", "is_exact",
-                                                 "method", "relative_tolerance", "iterations", "evaluations"};
+                                                 "method", "relative_tolerance", "iterations", "evaluations",
+                                                 "band_low_rad_s", "band_high_rad_s", "note"};
               std::vector<std::string> row = {ToString(r.status), CsvNum(r.norm), CsvNum(r.frequency_rad_s), CsvNum(r.lower_bound),
                                               CsvNum(r.upper_bound), CsvBool(r.is_exact), r.method, CsvNum(r.relative_tolerance),
-                                              std::to_string(r.iterations), std::to_string(r.evaluations)};
+                                              std::to_string(r.iterations), std::to_string(r.evaluations),
+                                              CsvNum(r.band_low_rad_s), CsvNum(r.band_high_rad_s), r.note};
               if (!Globals().omit_timing) {
                 header.push_back("wall_time_s");
                 row.push_back(CsvNum(seconds));
@@ -332,17 +397,24 @@ Command AttachHinfnorm(CLI::App& parent) {
               std::vector<std::pair<std::string, std::string>> rows = {
                   {"status", ToString(r.status)},
                   {"norm", Num(r.norm, 15) + " (" + Db(r.norm) + ")"},
-                  {"at", Num(r.frequency_rad_s, 10) + " rad/s"},
+                  {"at", Freq(r.frequency_rad_s, 10) + " rad/s"},
                   {"bracket", "[" + Num(r.lower_bound, 15) + ", " + Num(r.upper_bound, 15) + "]"},
-                  {"exact", r.is_exact ? "yes (level-set certified)" : "no: bounds only"},
+                  {"exact", r.is_exact ? "yes: a certified bracket of relative width " + Num(r.relative_tolerance, 3)
+                                       : std::string("no: bounds only")},
                   {"method", r.method},
                   {"iterations", std::to_string(r.iterations)}};
               if (!Globals().omit_timing) rows.push_back({"wall time", Num(seconds * 1e3, 3) + " ms"});
               if (!r.note.empty()) rows.push_back({"note", r.note});
               PrintKeyValues(out, rows);
             }
-            return IsSuccess(r.status) ? kExitSuccess : kExitComputationFailure;
+            return IsSuccess(r.status) ? kExitSuccess
+                                       : ComputationFailed("hinfnorm: " + std::string(ToString(r.status)) + ": " + r.note);
           }};
+}
+
+// The reason a peak search did not certify its peak, from its exact step.
+std::string PeakFailure(const solver_nlopt::PeakSearchResult& p) {
+  return p.exact.note.empty() ? std::string(ToString(p.exact.status)) : p.exact.note;
 }
 
 Command AttachSigma(CLI::App& parent) {
@@ -357,33 +429,55 @@ Command AttachSigma(CLI::App& parent) {
             const StateSpace s = LoadSystemFile(*path);
             const SigmaResponse r = SingularValues(s, Band(s, *band));
             const solver_nlopt::PeakSearchResult peak = solver_nlopt::SearchPeak(PeakQuantity::SigmaMax(s));
+            const bool certified = IsSuccess(peak.exact.status);
+            const int code = certified ? kExitSuccess : ComputationFailed("sigma: the peak gain was not certified: " + PeakFailure(peak));
             const Format f = ParseFormat(*format);
             if (f == Format::kJson) {
               nlohmann::json j;
+              j["status"] = ToString(peak.exact.status);
               j["frequency_rad_s"] = r.frequency_rad_s;
               j["singular_values"] = nlohmann::json::array();
-              for (const auto& v : r.singular_values) j["singular_values"].push_back(std::vector<double>(v.data(), v.data() + v.size()));
+              for (const auto& v : r.singular_values) {
+                nlohmann::json row = nlohmann::json::array();
+                for (Eigen::Index i = 0; i < v.size(); ++i) row.push_back(JsonNumber(v(i)));
+                j["singular_values"].push_back(row);
+              }
               j["condition_number"] = nlohmann::json::array();
               for (double c : r.condition_number) j["condition_number"].push_back(JsonNumber(c));
               j["peak"] = SearchJson(peak);
               out << j.dump(2) << "\n";
-              return kExitSuccess;
+              return code;
             }
-            const char sep = f == Format::kCsv ? ',' : ' ';
+            const bool csv = f == Format::kCsv;
+            const char sep = csv ? ',' : ' ';
+            auto number = [&](double v) { return csv ? CsvNum(v) : Num(v, 10); };
             out << "frequency_rad_s";
             const int k = r.singular_values.empty() ? 0 : static_cast<int>(r.singular_values[0].size());
             for (int i = 0; i < k; ++i) out << sep << "sigma_" << i + 1;
-            out << sep << "condition_number\n";
+            out << sep << "condition_number";
+            // The CSV rows carry the peak's evidence, so that no row can be read without it.
+            if (csv) out << ",status,peak_sigma_max,peak_frequency_rad_s,peak_method,peak_bound";
+            out << "\n";
             for (std::size_t p = 0; p < r.frequency_rad_s.size(); ++p) {
-              out << Num(r.frequency_rad_s[p], 10);
-              for (int i = 0; i < k; ++i) out << sep << Num(r.singular_values[p](i), 10);
-              out << sep << Num(r.condition_number[p], 10) << "\n";
+              out << number(r.frequency_rad_s[p]);
+              for (int i = 0; i < k; ++i) out << sep << number(r.singular_values[p](i));
+              out << sep << number(r.condition_number[p]);
+              if (csv)
+                out << "," << ToString(peak.exact.status) << "," << CsvNum(certified ? peak.peak.value : std::nan("")) << ","
+                    << CsvNum(certified ? peak.peak.frequency_rad_s : std::nan("")) << "," << peak.peak.method << ","
+                    << peak.peak.bound;
+              out << "\n";
             }
-            if (f == Format::kTable)
-              out << "peak sigma_max: " << Num(peak.peak.value, 12) << " at " << Num(peak.peak.frequency_rad_s, 10) << " rad/s ("
-                  << peak.peak.method << ", " << peak.peak.bound << "); grid " << Num(peak.grid.value, 12) << ", refined "
-                  << Num(peak.refined.value, 12) << "\n";
-            return kExitSuccess;
+            if (f == Format::kTable) {
+              if (certified)
+                out << "peak sigma_max: " << Num(peak.peak.value, 12) << " at " << Freq(peak.peak.frequency_rad_s, 10) << " rad/s ("
+                    << peak.peak.method << ", " << peak.peak.bound << "); grid " << Num(peak.grid.value, 12) << ", refined "
+                    << Num(peak.refined.value, 12) << "\n";
+              else
+                out << "peak sigma_max: not certified (" << PeakFailure(peak) << "); grid " << Num(peak.grid.value, 12)
+                    << ", refined " << Num(peak.refined.value, 12) << " (lower bounds on the band only)\n";
+            }
+            return code;
           }};
 }
 
@@ -395,19 +489,30 @@ Command AttachSensitivity(CLI::App& parent) {
   AddFormatOption(app, *format, {"table", "json", "csv"}, "table");
   return {app, [=](std::ostream& out) {
             const StateSpace s = LoadSystemFile(*path);
+            if (s.num_inputs() != s.num_outputs())
+              throw UsageError(*path + ": a loop transfer must be square, found " + std::to_string(s.num_outputs()) + " outputs x " +
+                               std::to_string(s.num_inputs()) + " inputs");
             const SensitivityReport r = SensitivityPeaks(s);
-            const auto ms_route = solver_nlopt::SearchPeak(PeakQuantity::Sensitivity(s));
-            const auto mt_route = solver_nlopt::SearchPeak(PeakQuantity::ComplementarySensitivity(s));
+            // The design route (grid, then local refinement) runs only on a loop that can be closed.
+            std::optional<solver_nlopt::PeakSearchResult> ms_route, mt_route;
+            if (r.status != AnalysisStatus::kIllPosed) {
+              ms_route = solver_nlopt::SearchPeak(PeakQuantity::Sensitivity(s));
+              mt_route = solver_nlopt::SearchPeak(PeakQuantity::ComplementarySensitivity(s));
+            }
             const auto& g = r.guaranteed;
+            const int code = IsSuccess(r.status) ? kExitSuccess
+                                                 : ComputationFailed("sensitivity: " + std::string(ToString(r.status)) + ": " + r.note);
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {  // one row; the guaranteed margins are empty when refused, with the reason
               out << CsvRow({"status", "ms", "ms_frequency_rad_s", "mt", "mt_frequency_rad_s", "closed_loop_stable",
-                             "gain_margin_from_ms", "phase_margin_deg_from_ms", "gain_margin_from_mt", "phase_margin_deg_from_mt",
-                             "guaranteed_margins_refused"});
+                             "closed_loop_stability", "ms_method", "mt_method", "gain_margin_from_ms", "phase_margin_deg_from_ms",
+                             "gain_margin_from_mt", "phase_margin_deg_from_mt", "guaranteed_margins_refused", "note"});
               auto guaranteed = [&](double v) { return g.available ? CsvNum(v) : std::string(); };
               out << CsvRow({ToString(r.status), CsvNum(r.ms), CsvNum(r.ms_frequency_rad_s), CsvNum(r.mt), CsvNum(r.mt_frequency_rad_s),
-                             CsvBool(r.closed_loop_stable), guaranteed(g.gain_margin_from_ms), guaranteed(g.phase_margin_deg_from_ms),
-                             guaranteed(g.gain_margin_from_mt), guaranteed(g.phase_margin_deg_from_mt), g.available ? "" : g.reason});
+                             CsvBool(r.closed_loop_stable), StabilityField(r.status, r.closed_loop_stability), r.ms_evidence.method,
+                             r.mt_evidence.method, guaranteed(g.gain_margin_from_ms), guaranteed(g.phase_margin_deg_from_ms),
+                             guaranteed(g.gain_margin_from_mt), guaranteed(g.phase_margin_deg_from_mt), g.available ? "" : g.reason,
+                             r.note});
             } else if (f == Format::kJson) {
               nlohmann::json j;
               j["status"] = ToString(r.status);
@@ -416,15 +521,16 @@ Command AttachSensitivity(CLI::App& parent) {
               j["mt"] = JsonNumber(r.mt);
               j["mt_frequency_rad_s"] = JsonNumber(r.mt_frequency_rad_s);
               j["closed_loop_stable"] = r.closed_loop_stable;
+              j["closed_loop_stability"] = StabilityField(r.status, r.closed_loop_stability);
               j["ms_evidence"] = HinfJson(r.ms_evidence);
               j["mt_evidence"] = HinfJson(r.mt_evidence);
-              j["ms_route"] = SearchJson(ms_route);
-              j["mt_route"] = SearchJson(mt_route);
+              j["ms_route"] = ms_route ? SearchJson(*ms_route) : nlohmann::json(nullptr);
+              j["mt_route"] = mt_route ? SearchJson(*mt_route) : nlohmann::json(nullptr);
               if (g.available) {
-                j["guaranteed_margins"] = {{"gain_margin_from_ms", g.gain_margin_from_ms},
-                                           {"phase_margin_deg_from_ms", g.phase_margin_deg_from_ms},
-                                           {"gain_margin_from_mt", g.gain_margin_from_mt},
-                                           {"phase_margin_deg_from_mt", g.phase_margin_deg_from_mt}};
+                j["guaranteed_margins"] = {{"gain_margin_from_ms", JsonNumber(g.gain_margin_from_ms)},
+                                           {"phase_margin_deg_from_ms", JsonNumber(g.phase_margin_deg_from_ms)},
+                                           {"gain_margin_from_mt", JsonNumber(g.gain_margin_from_mt)},
+                                           {"phase_margin_deg_from_mt", JsonNumber(g.phase_margin_deg_from_mt)}};
               } else {
                 j["guaranteed_margins"] = nullptr;
                 j["guaranteed_margins_refused"] = g.reason;
@@ -432,21 +538,26 @@ Command AttachSensitivity(CLI::App& parent) {
               if (!r.note.empty()) j["note"] = r.note;
               out << j.dump(2) << "\n";
             } else {
+              auto method = [](const HinfNormResult& e) { return e.method.empty() ? std::string("not computed") : e.method; };
               std::vector<std::pair<std::string, std::string>> rows = {
                   {"status", ToString(r.status)},
-                  {"M_S", Num(r.ms, 12) + " at " + Num(r.ms_frequency_rad_s, 10) + " rad/s (" + r.ms_evidence.method + ")"},
-                  {"M_T", Num(r.mt, 12) + " at " + Num(r.mt_frequency_rad_s, 10) + " rad/s (" + r.mt_evidence.method + ")"},
-                  {"M_S grid / refined", Num(ms_route.grid.value, 12) + " / " + Num(ms_route.refined.value, 12) + " (lower bounds)"},
-                  {"M_T grid / refined", Num(mt_route.grid.value, 12) + " / " + Num(mt_route.refined.value, 12) + " (lower bounds)"}};
+                  {"closed loop", ClosedLoop(r.closed_loop_stability, r.status)},
+                  {"M_S", Num(r.ms, 12) + " at " + Freq(r.ms_frequency_rad_s, 10) + " rad/s (" + method(r.ms_evidence) + ")"},
+                  {"M_T", Num(r.mt, 12) + " at " + Freq(r.mt_frequency_rad_s, 10) + " rad/s (" + method(r.mt_evidence) + ")"}};
+              if (ms_route && mt_route) {
+                rows.push_back({"M_S grid / refined", Num(ms_route->grid.value, 12) + " / " + Num(ms_route->refined.value, 12) + " (lower bounds)"});
+                rows.push_back({"M_T grid / refined", Num(mt_route->grid.value, 12) + " / " + Num(mt_route->refined.value, 12) + " (lower bounds)"});
+              }
               if (g.available) {
                 rows.push_back({"guaranteed by M_S", "GM >= " + Num(g.gain_margin_from_ms, 6) + ", PM >= " + Num(g.phase_margin_deg_from_ms, 6) + " deg"});
                 rows.push_back({"guaranteed by M_T", "GM >= " + Num(g.gain_margin_from_mt, 6) + ", PM >= " + Num(g.phase_margin_deg_from_mt, 6) + " deg"});
               } else {
                 rows.push_back({"guaranteed margins", "refused: " + g.reason});
               }
+              if (!r.note.empty()) rows.push_back({"note", r.note});
               PrintKeyValues(out, rows);
             }
-            return IsSuccess(r.status) ? kExitSuccess : kExitComputationFailure;
+            return code;
           }};
 }
 

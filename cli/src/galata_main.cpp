@@ -27,6 +27,23 @@ int main(int argc, char** argv) {
       std::cerr << "galata: unknown command '" << argv[1] << "'; the commands are: " << list << "\n";
       return kExitUsage;
     }
+    // A command made of sub-commands (bench riccati) names them too.
+    for (const auto& c : commands) {
+      if (c.app->get_name() != argv[1] || c.app->get_subcommands({}).empty()) continue;
+      std::string subs;
+      bool found = false;
+      for (const CLI::App* sub : c.app->get_subcommands({})) {
+        subs += (subs.empty() ? "" : ", ") + sub->get_name();
+        found = found || (argc > 2 && sub->get_name() == argv[2]);
+      }
+      const bool help = argc > 2 && (std::string(argv[2]) == "--help" || std::string(argv[2]) == "-h");
+      if (!found && !help) {
+        std::cerr << "galata " << argv[1] << ": "
+                  << (argc > 2 ? "unknown collection '" + std::string(argv[2]) + "'" : std::string("name a collection"))
+                  << "; the collections are: " << subs << "\n";
+        return kExitUsage;
+      }
+    }
   }
   return Run(app, argc, argv, commands);
 }

@@ -17,39 +17,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_test_support.hpp"
 #include "galata/testing/matrix_compare.hpp"
 
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
-
-// Each test process (ctest runs them in parallel) works in its own directory.
-std::filesystem::path WorkDir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("galata-cli-tests-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-Output RunCommand(const std::string& command) {
-  const std::string err_path = (WorkDir() / "stderr.txt").string();
-  Output o;
-  FILE* pipe = popen((command + " 2>" + err_path).c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) o.out += buf.data();
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  o.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-  return o;
-}
-
-std::string Galata() { return GALATA_EXE; }
-std::string GalataTrim() { return GALATA_TRIM_EXE; }
-std::string Model() { return galata::testing::SourcePath("models/nt33a/nt33a-fc1.yaml"); }
+using namespace galata::cli::testing;
 
 TEST(Cli, VersionNamesTheReleaseAndTheRevision) {
   const Output o = RunCommand(Galata() + " --version");
@@ -78,13 +51,6 @@ TEST(Cli, AtmosphereJsonHasTheContractKeys) {
                         "dynamic_viscosity_pa_s"})
     EXPECT_TRUE(j[0].contains(k)) << k;
   EXPECT_EQ(j[0]["pressure_pa"].get<double>(), 101325.0);
-}
-
-void ExpectUsageError(const std::string& command, const std::string& message) {
-  const Output o = RunCommand(command);
-  EXPECT_EQ(o.code, 2) << command << "\n" << o.err;
-  EXPECT_TRUE(o.out.empty()) << "partial output: " << o.out;
-  EXPECT_NE(o.err.find(message), std::string::npos) << command << "\nstderr: " << o.err;
 }
 
 TEST(Cli, RefusesBadInputWithExitCodeTwo) {
@@ -190,52 +156,6 @@ TEST(Cli, VerificationMarkdownIsTheCommittedDocument) {
 // Robustness and Riccati commands. Every reference value below is a closed form, derived in the
 // comment beside the system that produces it.
 
-std::string WriteInput(const std::string& name, const std::string& text) {
-  const std::string path = (WorkDir() / name).string();
-  std::ofstream(path) << text;
-  return path;
-}
-
-nlohmann::json RunJson(const std::string& command) {
-  const Output o = RunCommand(command);
-  EXPECT_EQ(o.code, 0) << command << "\n" << o.err;
-  EXPECT_FALSE(o.out.empty()) << command;
-  return o.out.empty() ? nlohmann::json() : nlohmann::json::parse(o.out);
-}
-
-// Splits CSV text (RFC 4180 quoting) into rows of fields.
-std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> fields(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = !quoted;
-      } else if (c == ',' && !quoted) {
-        fields.emplace_back();
-      } else {
-        fields.back() += c;
-      }
-    }
-    rows.push_back(fields);
-  }
-  return rows;
-}
-
-// The column of `header` called `name`, or a test failure.
-std::size_t Column(const std::vector<std::string>& header, const std::string& name) {
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return i;
-  ADD_FAILURE() << "no column " << name;
-  return 0;
-}
-
 double Rel(double exact) { return 1e-9 * std::max(1.0, std::abs(exact)); }
 
 const double kSqrt2 = std::numbers::sqrt2, kSqrt3 = std::numbers::sqrt3, kSqrt5 = std::sqrt(5.0);
@@ -330,7 +250,9 @@ TEST(Cli, FreqrespMatchesTheFirstOrderLagInJsonAndCsv) {
   ASSERT_EQ(o.code, 0) << o.err;
   const auto rows = ParseCsv(o.out);
   ASSERT_EQ(rows.size(), 3u) << o.out;
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"frequency_rad_s", "y1/u1:magnitude_db", "y1/u1:phase_deg"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"frequency_rad_s", "y1/u1:magnitude_db", "y1/u1:phase_deg", "pole_hit", "method"}));
+  EXPECT_EQ(rows[1][3], "false");
+  EXPECT_EQ(rows[1][4], "hessenberg");
   EXPECT_NEAR(std::stod(rows[1][1]), -10.0 * std::log10(2.0), 1e-10);
   EXPECT_NEAR(std::stod(rows[1][2]), -45.0, 1e-10);
 }
@@ -401,11 +323,16 @@ TEST(Cli, MarginsCsvHasAHeaderAndOneRowPerMargin) {
   ASSERT_EQ(o.code, 0) << o.err;
   const auto rows = ParseCsv(o.out);
   ASSERT_EQ(rows.size(), 3u) << o.out;  // header, one gain margin, one phase margin
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"kind", "value", "value_db", "frequency_rad_s", "delay_margin_s"}));
-  EXPECT_EQ(rows[1][0], "gain_upper");
-  EXPECT_NEAR(std::stod(rows[1][1]), 6.0, 1e-9);
-  EXPECT_NEAR(std::stod(rows[1][3]), kSqrt2, 1e-9);
-  EXPECT_EQ(rows[2][0], "phase_deg");
+  const std::vector<std::string> header = {"status", "closed_loop_stability", "kind", "value", "value_db",
+                                           "frequency_rad_s", "delay_margin_s", "method", "notes"};
+  EXPECT_EQ(rows[0], header);
+  EXPECT_EQ(rows[1][Column(header, "status")], "converged");
+  EXPECT_EQ(rows[1][Column(header, "closed_loop_stability")], "stable");
+  EXPECT_EQ(rows[1][Column(header, "kind")], "gain_upper");
+  EXPECT_NEAR(std::stod(rows[1][Column(header, "value")]), 6.0, 1e-9);
+  EXPECT_NEAR(std::stod(rows[1][Column(header, "frequency_rad_s")]), kSqrt2, 1e-9);
+  EXPECT_EQ(rows[2][Column(header, "kind")], "phase_deg");
+  EXPECT_FALSE(rows[2][Column(header, "method")].empty());
 }
 
 TEST(Cli, MarginsRefuseAMimoLoop) {
@@ -460,7 +387,8 @@ TEST(Cli, DiskmarginAndMarginsReproduceTheSeiler2020Example) {
 
 TEST(Cli, DiskmarginCsvHasAHeaderAndOneRowPerLoop) {
   const std::vector<std::string> header = {"loop", "status", "skew", "alpha", "gain_min", "gain_max", "phase_margin_deg",
-                                           "frequency_rad_s", "perturbation_re", "perturbation_im", "closed_loop_stable"};
+                                           "frequency_rad_s", "perturbation_re", "perturbation_im", "closed_loop_stable",
+                                           "closed_loop_stability", "method", "exact", "note"};
   Output o = RunCommand(Galata() + " diskmargin --system " + WriteInput("l2.yaml", kIntegratorLagLoop) + " --format csv");
   ASSERT_EQ(o.code, 0) << o.err;
   auto rows = ParseCsv(o.out);
@@ -530,7 +458,8 @@ TEST(Cli, HinfnormCsvHasAHeaderAndOneRow) {
   rows = ParseCsv(o.out);
   ASSERT_EQ(rows.size(), 2u) << o.out;
   EXPECT_EQ(rows[0], (std::vector<std::string>{"status", "norm", "frequency_rad_s", "lower_bound", "upper_bound", "is_exact",
-                                               "method", "relative_tolerance", "iterations", "evaluations"}));
+                                               "method", "relative_tolerance", "iterations", "evaluations", "band_low_rad_s",
+                                               "band_high_rad_s", "note"}));
 }
 
 TEST(Cli, SigmaOfTheConstantMatrixIsTheGoldenRatioAndItsReciprocal) {
@@ -548,7 +477,10 @@ TEST(Cli, SigmaOfTheConstantMatrixIsTheGoldenRatioAndItsReciprocal) {
   ASSERT_EQ(o.code, 0) << o.err;
   const auto rows = ParseCsv(o.out);
   ASSERT_EQ(rows.size(), 4u) << o.out;
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"frequency_rad_s", "sigma_1", "sigma_2", "condition_number"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"frequency_rad_s", "sigma_1", "sigma_2", "condition_number", "status",
+                                               "peak_sigma_max", "peak_frequency_rad_s", "peak_method", "peak_bound"}));
+  EXPECT_EQ(rows[1][4], "converged");
+  EXPECT_NEAR(std::stod(rows[1][5]), kPhi, 1e-12);
   EXPECT_NEAR(std::stod(rows[1][1]), kPhi, 1e-9);
   EXPECT_NEAR(std::stod(rows[1][2]), 1.0 / kPhi, 1e-9);
 }
@@ -724,7 +656,8 @@ TEST(Cli, RobustnessAndRiccatiCommandsRefuseBadFilesNamingFileAndKey) {
 
 TEST(Cli, BenchRiccatiPrintsOnlyMarkdown) {
   ExpectUsageError(Galata() + " bench riccati --format table", "table");
-  ExpectUsageError(Galata() + " bench", "subcommand");
+  ExpectUsageError(Galata() + " bench", "riccati");
+  ExpectUsageError(Galata() + " bench lyapunov", "unknown collection 'lyapunov'; the collections are: riccati");
 }
 
 TEST(Cli, RiccatiBenchmarkPageIsTheCommittedDocument) {
@@ -753,7 +686,7 @@ TEST(CliDeterminism, TwoProcessesPrintIdenticalBytes) {
         Galata() + " margins --system " + loop + " --format json",
         Galata() + " diskmargin --system " + mimo + " --format json",
         Galata() + " --omit-timing hinfnorm --system " + res + " --format json",
-        Galata() + " sigma --system " + mimo + " --format json",
+        Galata() + " sigma --system " + res + " --format json",
         Galata() + " sensitivity --system " + loop + " --format json",
         Galata() + " --omit-timing riccati --problem " + care + " --format json",
         Galata() + " --omit-timing lqr --problem " + dare + " --format json",

@@ -1,4 +1,5 @@
 #include "galata/problems/trim_problem.hpp"
+#include "galata/core/format.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -55,7 +56,7 @@ void TrimProblem::Validate() const {
   auto fail = [](const std::string& what) { throw std::invalid_argument("TrimProblem: " + what); };
   if (!(airspeed_m_s > 0.0) || !std::isfinite(airspeed_m_s)) fail("airspeed must be positive and finite");
   if (!(altitude_m >= ussa1976::kMinimumGeometricAltitude_m && altitude_m <= ussa1976::kMaximumGeometricAltitude_m))
-    fail("altitude " + std::to_string(altitude_m) + " m is outside the standard atmosphere [-5000, 86000] m");
+    fail("altitude " + FormatNumber(altitude_m) + " m is outside the standard atmosphere [-5000, 86000] m");
   if (!(std::abs(flight_path_angle_rad) < std::numbers::pi / 2)) fail("flight-path angle must lie within (-90, 90) deg");
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) fail("tolerance must be positive");
   if (manoeuvre == Manoeuvre::kPullUp && !(load_factor > 0.0 && std::isfinite(load_factor)))

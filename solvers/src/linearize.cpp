@@ -20,13 +20,18 @@ Linearization Linearize(const AircraftModel& model, const Eigen::VectorXd& x0,
 LinearizationComparison CompareLinearizations(const Linearization& fd, const Linearization& ad) {
   LinearizationComparison c;
   c.within_estimate = true;
+  // An entry is compared on the scale of its row of [A B] (the state derivative it feeds): an
+  // entry that is zero up to rounding says nothing on its own scale.
+  const Eigen::VectorXd row_scale =
+      ad.A.cwiseAbs().rowwise().maxCoeff().cwiseMax(ad.B.cwiseAbs().rowwise().maxCoeff());
   auto scan = [&](const Eigen::MatrixXd& f, const Eigen::MatrixXd& a, const Eigen::MatrixXd& e,
                   const char* which, const std::vector<std::string>& cols) {
     for (int i = 0; i < f.rows(); ++i) {
       for (int j = 0; j < f.cols(); ++j) {
         const double d = std::abs(f(i, j) - a(i, j));
         c.max_abs_difference = std::max(c.max_abs_difference, d);
-        if (a(i, j) != 0.0) c.max_rel_difference = std::max(c.max_rel_difference, d / std::abs(a(i, j)));
+        const double scale = std::max(std::abs(a(i, j)), row_scale(i));
+        if (scale > 0.0) c.max_rel_difference = std::max(c.max_rel_difference, d / scale);
         const double estimate = e.size() ? e(i, j) : 0.0;
         const double ratio = d == 0.0 ? 0.0 : (estimate > 0.0 ? d / estimate : std::numeric_limits<double>::infinity());
         if (ratio > 1.0) c.within_estimate = false;

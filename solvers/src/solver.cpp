@@ -1,4 +1,5 @@
 #include "galata/solvers/solver.hpp"
+#include "galata/core/format.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -36,8 +37,8 @@ void VerifyResult(const Program& program, SolveResult& r) {
     if (!(r.residual_norm <= program.tolerance)) {
       r.status = SolveStatus::kResidualTooLarge;
       r.message = "the solver reported success (" + r.native_status + ") but max |r| = " +
-                  std::to_string(r.residual_norm) + " exceeds the tolerance " +
-                  std::to_string(program.tolerance);
+                  FormatNumber(r.residual_norm, 3) + " exceeds the tolerance " +
+                  FormatNumber(program.tolerance, 3);
     } else if (r.constraint_violation > bound_slack) {
       r.status = SolveStatus::kInfeasible;
       r.message = "the solver's point violates a bound by " + std::to_string(r.constraint_violation);

@@ -56,6 +56,24 @@ TEST(Linearize, AgreeAtAwkwardPoints) {
   ExpectAgreement(c, u, "sideslip, bank and roll rate");
 }
 
+TEST(Linearize, AnEntryZeroUpToRoundingDoesNotDominateTheRelativeDifference) {
+  // At the NT-33A's trim one entry is -4.4e-16 by FD against 1e-20 by autodiff: entry-wise
+  // that was a relative difference of 4e4 although the two agree to 2e-13 of the matrix.
+  const TrimPoint t = LevelTrim();
+  const Linearization fd = Linearize(Nt33a(), FlightStateAt(t), FlightInputsAt(t), LinearizationMethod::kCentralDifference);
+  const Linearization ad = Linearize(Nt33a(), FlightStateAt(t), FlightInputsAt(t), LinearizationMethod::kAutodiff);
+  const LinearizationComparison c = CompareLinearizations(fd, ad);
+  EXPECT_LT(c.max_rel_difference, 1e-6) << c.worst_entry;
+  // Constructed: one tiny entry in a row of scale 1.
+  Linearization a = ad, f = ad;
+  a.A(0, 0) = 1e-20;
+  f.A(0, 0) = -4.4e-16;
+  a.A(0, 1) = f.A(0, 1) = 1.0;
+  f.A_error_estimate = Eigen::MatrixXd::Constant(a.A.rows(), a.A.cols(), 1e-12);
+  f.B_error_estimate = Eigen::MatrixXd::Constant(a.B.rows(), a.B.cols(), 1e-12);
+  EXPECT_LE(CompareLinearizations(f, a).max_rel_difference, 4.5e-16);
+}
+
 TEST(Linearize, TheAxesDecoupleAtASymmetricTrim) {
   const TrimPoint t = LevelTrim();
   for (auto method : {LinearizationMethod::kAutodiff, LinearizationMethod::kCentralDifference}) {

@@ -1,4 +1,5 @@
 #include "galata/robustness/frequency_grid.hpp"
+#include "galata/core/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ void FrequencyGridOptions::Validate() const {
   const bool automatic = low_rad_s == 0.0 && high_rad_s == 0.0;
   if (!automatic && !(low_rad_s > 0.0 && high_rad_s > low_rad_s && std::isfinite(high_rad_s)))
     fail("an explicit band needs 0 < low_rad_s < high_rad_s, finite (got " +
-         std::to_string(low_rad_s) + ", " + std::to_string(high_rad_s) + ")");
+         FormatNumber(low_rad_s) + ", " + FormatNumber(high_rad_s) + ")");
 }
 
 std::vector<std::complex<double>> ContinuousEquivalentPoles(const Eigen::VectorXcd& eigenvalues,

@@ -1,4 +1,5 @@
 #include "galata/robustness/level_set.hpp"
+#include "galata/core/format.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -391,7 +392,7 @@ Crossings SingularValueCrossings(const FrequencyEvaluator& g, double gamma,
                                  const CrossingOptions& options) {
   options.Validate();
   if (!(gamma > 0.0) || !std::isfinite(gamma))
-    throw std::invalid_argument("SingularValueCrossings: gamma = " + std::to_string(gamma) +
+    throw std::invalid_argument("SingularValueCrossings: gamma = " + FormatNumber(gamma, 17) +
                                 " must be positive and finite");
   const LevelSetMethod method = Resolve(g, options.method, "SingularValueCrossings");
   if (g.num_states() == 0) {

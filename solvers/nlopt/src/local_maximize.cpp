@@ -1,4 +1,5 @@
 #include "galata/solver_nlopt/local_maximize.hpp"
+#include "galata/core/format.hpp"
 
 #include <cmath>
 #include <new>
@@ -113,7 +114,7 @@ LocalMaximizeResult MaximizeLocally(const Objective& objective, const std::vecto
             "entry " + std::to_string(i) + " of the start or the bounds is not finite");
     Require(lower[i] <= start[i] && start[i] <= upper[i],
             "start[" + std::to_string(i) + "] = " + std::to_string(start[i]) + " is outside [" +
-                std::to_string(lower[i]) + ", " + std::to_string(upper[i]) + "]");
+                FormatNumber(lower[i]) + ", " + FormatNumber(upper[i]) + "]");
   }
   Require(static_cast<bool>(objective), "the objective is empty");
   options.Validate(n);

@@ -16,7 +16,9 @@ Linearization Linearize(const AircraftModel& model, const Eigen::VectorXd& x0,
 
 struct LinearizationComparison {
   double max_abs_difference = 0.0;
-  double max_rel_difference = 0.0;     // |AD - FD| / max(|AD|, tiny) over entries with |AD| > 0
+  // |AD - FD| / max(|AD_ij|, largest |AD| in row i of [A B]): relative to the scale of the
+  // state derivative the entry feeds, so that an entry zero up to rounding cannot dominate.
+  double max_rel_difference = 0.0;
   double max_ratio_to_estimate = 0.0;  // |AD - FD| / FD estimate: <= 1 means within the estimate
   bool within_estimate = false;
   std::string worst_entry;             // "A[w_m_s][q_rad_s]" of the largest ratio

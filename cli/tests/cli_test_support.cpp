@@ -1,0 +1,93 @@
+#include "cli_test_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "galata/testing/matrix_compare.hpp"
+
+namespace galata::cli::testing {
+
+std::filesystem::path WorkDir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("galata-cli-tests-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+Output RunCommand(const std::string& command) {
+  const std::string err_path = (WorkDir() / "stderr.txt").string();
+  Output o;
+  FILE* pipe = popen((command + " 2>" + err_path).c_str(), "r");
+  if (!pipe) return o;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) o.out += buf.data();
+  const int status = pclose(pipe);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_path);
+  o.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+  return o;
+}
+
+std::string Galata() { return GALATA_EXE; }
+std::string GalataTrim() { return GALATA_TRIM_EXE; }
+std::string Model() { return galata::testing::SourcePath("models/nt33a/nt33a-fc1.yaml"); }
+
+
+void ExpectUsageError(const std::string& command, const std::string& message) {
+  const Output o = RunCommand(command);
+  EXPECT_EQ(o.code, 2) << command << "\n" << o.err;
+  EXPECT_TRUE(o.out.empty()) << "partial output: " << o.out;
+  EXPECT_NE(o.err.find(message), std::string::npos) << command << "\nstderr: " << o.err;
+}
+
+std::string WriteInput(const std::string& name, const std::string& text) {
+  const std::string path = (WorkDir() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+nlohmann::json RunJson(const std::string& command) {
+  const Output o = RunCommand(command);
+  EXPECT_EQ(o.code, 0) << command << "\n" << o.err;
+  EXPECT_FALSE(o.out.empty()) << command;
+  return o.out.empty() ? nlohmann::json() : nlohmann::json::parse(o.out);
+}
+
+std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        fields.emplace_back();
+      } else {
+        fields.back() += c;
+      }
+    }
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+std::size_t Column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+
+}  // namespace galata::cli::testing
