@@ -9,6 +9,10 @@ packages=(
   libeigen3-dev libceres-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libbenchmark-dev liblapacke-dev
+  # the reference LAPACK and BLAS: the second provider of the tier-2 determinism check
+  liblapack3 libblas3
+  # clang and libFuzzer: the sanitizer build, the tier-2 compiler check and the fuzz targets
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()

@@ -26,6 +26,7 @@ add_library(galata_validation
   src/cases_trim.cpp
   src/cases_robustness.cpp
   src/cases_riccati.cpp
+  src/cases_edges.cpp
   src/riccati_by_optimisation.cpp
   src/cases_roadmap.cpp
 )

@@ -143,13 +143,25 @@ TEST(Cli, ModesListsTheFiveModesAndWritesASystemFile) {
   EXPECT_NE(text.find("outputs: [phi_rad]"), std::string::npos) << text;
 }
 
+// A generated document against its committed copy: the text and every figure of 1e-10 or more
+// must be identical; figures below 1e-10 (residuals and errors, the size of rounding itself)
+// vary with the CPU's math-library variants and the BLAS kernels, so they are compared only
+// as being below 1e-10 (ADR 0002). Identical bytes pass at once.
+void ExpectTheCommittedDocument(const std::string& generated, const std::string& committed, const std::string& advice) {
+  if (generated == committed) return;
+  const OutputComparison c = CompareFigures(generated, committed);
+  EXPECT_TRUE(c.same_text) << advice << "\nfirst difference: " << c.first_text_difference;
+  EXPECT_EQ(c.max_relative, 0.0) << advice << "\nfigure: " << c.max_relative_where;
+}
+
 TEST(Cli, VerificationMarkdownIsTheCommittedDocument) {
   const Output o = RunCommand(Galata() + " verification --format markdown");
   ASSERT_EQ(o.code, 0) << o.err;
   std::ifstream doc(galata::testing::SourcePath("docs/VERIFICATION.md"));
   const std::string committed((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(o.out, committed) << "docs/VERIFICATION.md is stale: regenerate it with\n"
-                                 "  build/release/cli/galata verification --format markdown > docs/VERIFICATION.md";
+  ExpectTheCommittedDocument(o.out, committed,
+                             "docs/VERIFICATION.md is stale: regenerate it with\n"
+                             "  build/release/cli/galata verification --format markdown > docs/VERIFICATION.md");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -669,8 +681,9 @@ TEST(Cli, RiccatiBenchmarkPageIsTheCommittedDocument) {
   std::ifstream doc(galata::testing::SourcePath("docs/riccati-benchmark.md"));
   ASSERT_TRUE(doc.good()) << "docs/riccati-benchmark.md is missing: generate it with scripts/regenerate-docs.sh";
   const std::string committed((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(o.out, committed) << "docs/riccati-benchmark.md is stale: regenerate it with\n"
-                                 "  build/release/cli/galata --omit-timing bench riccati --format markdown > docs/riccati-benchmark.md";
+  ExpectTheCommittedDocument(o.out, committed,
+                             "docs/riccati-benchmark.md is stale: regenerate it with\n"
+                             "  build/release/cli/galata --omit-timing bench riccati --format markdown > docs/riccati-benchmark.md");
 }
 
 TEST(CliDeterminism, TwoProcessesPrintIdenticalBytes) {

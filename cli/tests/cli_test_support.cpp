@@ -1,6 +1,10 @@
 #include "cli_test_support.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdlib>
+#include <regex>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -89,5 +93,54 @@ std::size_t Column(const std::vector<std::string>& header, const std::string& na
   return 0;
 }
 
+
+OutputComparison CompareFigures(const std::string& a, const std::string& b, double rounding_level) {
+  // A figure: an optional sign, digits with an optional point, an optional exponent; it must not
+  // continue a word (the 1 of "u1" is text).
+  static const std::regex number(R"((^|[^A-Za-z_0-9.])([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?))");
+  auto split = [](const std::string& s, std::vector<std::string>& text, std::vector<double>& figures) {
+    std::size_t last = 0;
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), number); it != std::sregex_iterator(); ++it) {
+      const std::size_t at = static_cast<std::size_t>(it->position(2));
+      text.push_back(s.substr(last, at - last));
+      figures.push_back(std::strtod(it->str(2).c_str(), nullptr));
+      last = at + static_cast<std::size_t>(it->length(2));
+    }
+    text.push_back(s.substr(last));
+  };
+  std::vector<std::string> ta, tb;
+  std::vector<double> fa, fb;
+  split(a, ta, fa);
+  split(b, tb, fb);
+  OutputComparison out;
+  if (ta != tb || fa.size() != fb.size()) {
+    out.same_text = false;
+    for (std::size_t i = 0; i < std::min(ta.size(), tb.size()); ++i)
+      if (ta[i] != tb[i]) {
+        out.first_text_difference = "'" + ta[i] + "' vs '" + tb[i] + "'";
+        break;
+      }
+    return out;
+  }
+  out.figures = static_cast<int>(fa.size());
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    if (fa[i] == fb[i]) continue;
+    ++out.differing;
+    const double scale = std::max(std::abs(fa[i]), std::abs(fb[i]));
+    if (scale < rounding_level) {
+      out.max_absolute_small = std::max(out.max_absolute_small, std::abs(fa[i] - fb[i]));
+      continue;
+    }
+    const double rel = std::abs(fa[i] - fb[i]) / scale;
+    if (rel > out.max_relative) {
+      out.max_relative = rel;
+      std::ostringstream where;
+      where.precision(17);
+      where << fa[i] << " vs " << fb[i] << " after '" << ta[i].substr(ta[i].size() > 60 ? ta[i].size() - 60 : 0) << "'";
+      out.max_relative_where = where.str();
+    }
+  }
+  return out;
+}
 
 }  // namespace galata::cli::testing

@@ -31,4 +31,18 @@ std::vector<std::vector<std::string>> ParseCsv(const std::string& text);
 // The column of `header` called `name`, or a test failure.
 std::size_t Column(const std::vector<std::string>& header, const std::string& name);
 
+// Two outputs of the same command compared figure by figure: the text between the numbers must
+// be identical; each pair of numbers contributes its relative difference |a - b| / max(|a|, |b|).
+// Figures below `rounding_level` in magnitude (residuals, errors: the size of the rounding
+// itself) are counted apart, by their absolute difference.
+struct OutputComparison {
+  bool same_text = true;
+  std::string first_text_difference;
+  int figures = 0, differing = 0;
+  double max_relative = 0.0;        // over figures of magnitude >= rounding_level
+  std::string max_relative_where;   // the pair, for the message
+  double max_absolute_small = 0.0;  // over figures below rounding_level
+};
+OutputComparison CompareFigures(const std::string& a, const std::string& b, double rounding_level = 1e-10);
+
 }  // namespace galata::cli::testing

@@ -107,7 +107,9 @@ std::vector<Figure> CollectionFigures(const CollectionSummary& s, const std::vec
                "<= its gate: 1e-13 (CAREX 2.2: 1e-12 at e = 1e-8, 1e-10 at e = 1e-12)",
                s.worst_residual <= 1e-13 ? "within 1e-13" : "above 1e-13; within its gate, see the summary"});
   f.push_back({"worst normalized residual / its gate (" + s.worst_over_gate_label + ")",
-               Sig(s.worst_residual_over_gate, 3), "<= 1", s.worst_residual_over_gate <= 1.0 ? "within" : "OUTSIDE"});
+               // One figure: the ratio is a residual (rounding) over a gate, and its further digits
+               // vary with the CPU's math-library variants and the BLAS (ADR 0002).
+               Sig(s.worst_residual_over_gate, 1), "<= 1", s.worst_residual_over_gate <= 1.0 ? "within" : "OUTSIDE"});
   if (s.with_exact > 0)
     f.push_back({"worst error against the exact solution (" + s.worst_error_label + ", " +
                      std::to_string(s.with_exact) + " examples with one)",

@@ -18,10 +18,6 @@ std::vector<Case> RoadmapCases() {
            "with a published trajectory.",
            {"Nt33aChain.LateralDerivativesMatchTableII7", "FlightDynamics.AgreesWithTheThirteenStateRigidBodyForm"},
            {}},
-      Case{"determinism.tier2", "Determinism across platforms", "(none yet)", Status::kNotImplemented,
-           "galata is built and checked on one platform (Debian 12, x86-64, GCC 12). Cross-platform agreement, "
-           "which platform math libraries make bounded rather than bit-identical, is not gated.",
-           {}, {}},
   };
 }
 

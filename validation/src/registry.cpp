@@ -25,7 +25,7 @@ const std::vector<Case>& AllCases() {
   static const std::vector<Case> cases = [] {
     std::vector<Case> all;
     for (auto area : {AtmosphereCases, FramesAndNumericsCases, RigidBodyCases, TrimCases, RobustnessCases,
-                      RiccatiCases, RoadmapCases}) {
+                      RiccatiCases, EdgeCases, RoadmapCases}) {
       auto more = area();
       all.insert(all.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
     }

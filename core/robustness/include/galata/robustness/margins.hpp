@@ -14,7 +14,7 @@
 // - |L| = 1 at every frequency (L = D = 1, or an all-pass loop): every frequency is a gain
 //   crossover; the phase margin is its least value over the axis (180 deg for L = 1, 0 where
 //   an all-pass L reaches -1), reported at frequency +inf, and the delay margin is 0.
-// docs/adr/0004-margins-of-loops-that-do-not-roll-off.md gives the derivations.
+// docs/adr/0004-margins-and-stability-decisions.md gives the derivations.
 #include <limits>
 #include <string>
 #include <vector>

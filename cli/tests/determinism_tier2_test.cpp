@@ -1,0 +1,105 @@
+// Determinism across builds (tier 2, ADR 0002): the same inputs through two LAPACK/BLAS
+// providers, and through a GCC and a Clang build, agree within stated bounds. Tier 1 (the same
+// binary gives the same bits) is CliDeterminism.TwoProcessesPrintIdenticalBytes.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli_test_support.hpp"
+
+namespace {
+
+using namespace galata::cli::testing;
+
+// The bounds (ADR 0002 gives the measured figures): a result may differ by this much relative
+// between builds or providers; a rounding-level figure (below 1e-10: residuals, errors) by this
+// much absolutely. `bench riccati` is left out: its table prints quantities that are themselves
+// at rounding level relative to their neighbours (a nilpotent closed loop's spectral radius,
+// eps^(1/n)), which the providers round differently; each build validates it on its own.
+constexpr double kResultBound = 1e-12;
+constexpr double kRoundingBound = 1e-14;
+
+std::vector<std::string> ProbeCommands(const std::string& galata, const std::string& galata_trim) {
+  const std::string loop = WriteInput("t2-loop.yaml", "A: [[0, 1, 0], [0, 0, 1], [0, -2, -3]]\nB: [[0], [0], [1]]\nC: [[1, 0, 0]]\nD: [[0]]\n");
+  const std::string mimo = WriteInput("t2-sat.yaml", "A: [[0, 10], [-10, 0]]\nB: [[1, 0], [0, 1]]\nC: [[1, 10], [-10, 1]]\nD: [[0, 0], [0, 0]]\n");
+  const std::string res = WriteInput("t2-res.yaml", "A: [[0, 1], [-1, -0.2]]\nB: [[0], [1]]\nC: [[1, 0]]\nD: [[0]]\n");
+  const std::string disc = WriteInput("t2-disc.yaml",
+                                      "sample_time_s: 0.01\nA: [[1, 0.01, 0], [0, 1, 0.01], [0, 0, 1]]\nB: [[0], [0], [1]]\n"
+                                      "C: [[0.0128, 0.032, 0.02]]\nD: [[0]]\n");
+  const std::string care = WriteInput("t2-care.yaml", "type: continuous\nA: [[0, 1], [0, 0]]\nB: [[0], [1]]\nQ: [[1, 0], [0, 1]]\nR: [[1]]\n");
+  const std::string dare = WriteInput("t2-dare.yaml", "type: discrete\nA: [[2]]\nB: [[1]]\nQ: [[1]]\nR: [[1]]\n");
+  const std::string g = galata + " --omit-timing ";
+  return {galata_trim + " --omit-timing --model " + Model() + " --solver newton --format json",
+          galata_trim + " --omit-timing --model " + Model() + " --solver ceres --bank-deg 20 --format json",
+          galata_trim + " --omit-timing --model " + Model() + " --solver ipopt --load-factor 2 --format json",
+          g + "linearize --model " + Model() + " --method both --format json",
+          g + "modes --model " + Model() + " --format json",
+          g + "atmosphere --altitude-m -5000 0 1234.5 11000 80000 --format csv",
+          g + "freqresp --system " + res + " --format json",
+          g + "margins --system " + loop + " --format json",
+          g + "margins --system " + disc + " --format json",
+          g + "diskmargin --system " + mimo + " --format json",
+          g + "hinfnorm --system " + res + " --format json",
+          g + "sigma --system " + res + " --format json",
+          g + "sensitivity --system " + loop + " --format json",
+          g + "riccati --problem " + care + " --format json",
+          g + "lqr --problem " + dare + " --format json"};
+}
+
+// Runs every probe command under both set-ups and checks the bounds; prints the figures.
+void ExpectAgreement(const std::string& what, const std::string& prefix_a, const std::string& galata_b,
+                     const std::string& galata_trim_b, const std::string& prefix_b) {
+  const std::vector<std::string> a = ProbeCommands(Galata(), GalataTrim());
+  const std::vector<std::string> b = ProbeCommands(galata_b, galata_trim_b);
+  double worst_relative = 0.0, worst_small = 0.0;
+  int figures = 0, differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Output oa = RunCommand(prefix_a + a[i]), ob = RunCommand(prefix_b + b[i]);
+    ASSERT_EQ(oa.code, 0) << a[i] << "\n" << oa.err;
+    ASSERT_EQ(ob.code, 0) << prefix_b << b[i] << "\n" << ob.err;
+    const OutputComparison c = CompareFigures(oa.out, ob.out);
+    EXPECT_TRUE(c.same_text) << what << ": " << a[i] << ": the text differs: " << c.first_text_difference;
+    EXPECT_LE(c.max_relative, kResultBound) << what << ": " << a[i] << ": " << c.max_relative_where;
+    EXPECT_LE(c.max_absolute_small, kRoundingBound) << what << ": " << a[i];
+    worst_relative = std::max(worst_relative, c.max_relative);
+    worst_small = std::max(worst_small, c.max_absolute_small);
+    figures += c.figures;
+    differing += c.differing;
+  }
+  std::cout << "tier 2, " << what << ": " << figures << " figures, " << differing << " differ; worst relative "
+            << worst_relative << " (bound " << kResultBound << "), worst rounding-level absolute " << worst_small
+            << " (bound " << kRoundingBound << ")\n";
+  ::testing::Test::RecordProperty("figures", figures);
+  ::testing::Test::RecordProperty("differing", differing);
+  ::testing::Test::RecordProperty("worst_relative", std::to_string(worst_relative));
+}
+
+TEST(DeterminismTier2, TheReferenceLapackAgreesWithTheDefaultProviderWithinTheBounds) {
+  // Debian's reference LAPACK and BLAS (liblapack3, libblas3), put ahead of the default by
+  // LD_PRELOAD: `galata --version` shows which provider answered.
+  const std::string dir = "/usr/lib/x86_64-linux-gnu/";
+  const std::string lapack = dir + "lapack/liblapack.so.3", blas = dir + "blas/libblas.so.3";
+  ASSERT_TRUE(std::filesystem::exists(lapack) && std::filesystem::exists(blas))
+      << "the reference LAPACK and BLAS are installed by scripts/install-deps.sh";
+  const std::string preload = "LD_PRELOAD=" + lapack + ":" + blas + " ";
+  const Output v = RunCommand(preload + Galata() + " --version");
+  ASSERT_NE(v.out.find("LAPACK: " + dir + "lapack/"), std::string::npos) << v.out;
+  ASSERT_NE(v.out.find("BLAS: " + dir + "blas/"), std::string::npos) << v.out;
+  ExpectAgreement("default vs reference LAPACK", "", Galata(), GalataTrim(), preload);
+}
+
+TEST(DeterminismTier2, AnotherCompilersBuildAgreesWithThisOneWithinTheBounds) {
+  // CI sets GALATA_TIER2_OTHER_BUILD to the GCC release build's cli folder when it runs the
+  // Clang (sanitizer) build's tests.
+  const char* other = std::getenv("GALATA_TIER2_OTHER_BUILD");
+  if (!other || !*other) GTEST_SKIP() << "GALATA_TIER2_OTHER_BUILD is not set (CI sets it for the Clang build)";
+  const std::string galata = std::string(other) + "/galata", trim = std::string(other) + "/galata-trim";
+  ASSERT_TRUE(std::filesystem::exists(galata)) << galata;
+  ExpectAgreement("this build vs " + std::string(other), "", galata, trim, "");
+}
+
+}  // namespace
