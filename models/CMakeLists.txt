@@ -3,6 +3,7 @@ add_library(galata_models
   src/aircraft_model.cpp
   src/model_file.cpp
   src/yaml_reader.cpp
+  src/yaml_document.cpp
   src/aircraft_modes.cpp
 )
 add_library(galata::models ALIAS galata_models)

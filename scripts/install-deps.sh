@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package galata needs to build, test and benchmark.
+# Installs every Debian 12 package galata needs to build, test, benchmark and fuzz
+# (clang-14 and libfuzzer-14-dev: the optional `fuzz` preset, scripts/run-fuzz.sh).
 # This list is the only place the project's dependencies are named. Idempotent: only
 # packages that are missing are passed to apt-get, so a second run does nothing.
 set -euo pipefail
@@ -9,6 +10,7 @@ packages=(
   libeigen3-dev libceres-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libbenchmark-dev liblapacke-dev
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()

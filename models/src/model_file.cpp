@@ -155,8 +155,8 @@ AircraftModel ReadAircraftModel(const YAML::Node& root_node, const std::string& 
 }
 }  // namespace
 
-StateSpace LoadSystemFile(const std::string& path) {
-  const YAML::Node root_node = yaml::LoadFile(path);
+namespace {
+StateSpace ReadSystem(const YAML::Node& root_node, const std::string& path) {
   yaml::MapReader root(root_node, path, "");
   StateSpace s;
   s.A = root.Matrix("A");
@@ -169,6 +169,8 @@ StateSpace LoadSystemFile(const std::string& path) {
   if (root.Has("states")) s.states = root.StringList("states");
   if (root.Has("inputs")) s.inputs = root.StringList("inputs");
   if (root.Has("outputs")) s.outputs = root.StringList("outputs");
+  // A positive sample time is at least the smallest normal double (subnormal numbers are
+  // refused), so the Nyquist frequency pi/Ts <= 1.4e308 is finite (issue 17, item 2).
   if (root.Has("sample_time_s")) s.sample_time_s = root.PositiveNumber("sample_time_s");
   if (root.Has("description")) (void)root.String("description");
   root.Finish();
@@ -185,6 +187,13 @@ StateSpace LoadSystemFile(const std::string& path) {
     Rethrow(path, root_node, "", e);
   }
   return s;
+}
+}  // namespace
+
+StateSpace LoadSystemFile(const std::string& path) { return ReadSystem(yaml::LoadFile(path), path); }
+
+StateSpace LoadSystemText(const std::string& text, const std::string& display_name) {
+  return ReadSystem(yaml::LoadText(text, display_name), display_name);
 }
 
 void WriteSystemFile(const StateSpace& s, const std::string& path, const std::string& comment) {
@@ -225,8 +234,8 @@ void WriteSystemFile(const StateSpace& s, const std::string& path, const std::st
 
 namespace galata {
 
-RiccatiProblemFile LoadRiccatiProblemFile(const std::string& path) {
-  const YAML::Node root_node = yaml::LoadFile(path);
+namespace {
+RiccatiProblemFile ReadRiccatiProblem(const YAML::Node& root_node, const std::string& path) {
   yaml::MapReader root(root_node, path, "");
   RiccatiProblemFile p;
   p.discrete = root.Choice("type", {"continuous", "discrete"}) == "discrete";
@@ -248,6 +257,15 @@ RiccatiProblemFile LoadRiccatiProblemFile(const std::string& path) {
   symmetric(p.Q, "Q");
   symmetric(p.R, "R");
   return p;
+}
+}  // namespace
+
+RiccatiProblemFile LoadRiccatiProblemFile(const std::string& path) {
+  return ReadRiccatiProblem(yaml::LoadFile(path), path);
+}
+
+RiccatiProblemFile LoadRiccatiProblemText(const std::string& text, const std::string& display_name) {
+  return ReadRiccatiProblem(yaml::LoadText(text, display_name), display_name);
 }
 
 }  // namespace galata

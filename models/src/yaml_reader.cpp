@@ -1,11 +1,14 @@
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
+#include <cstdio>
+#include <limits>
+#include <string_view>
+
+#include "yaml_document.hpp"
 
 namespace galata::yaml {
 
@@ -14,38 +17,58 @@ int LineOf(const YAML::Node& node) {
   return m.is_null() ? 0 : m.line + 1;
 }
 
-namespace {
-YAML::Node Parse(std::istream& in, const std::string& path) {
-  try {
-    YAML::Node root = YAML::Load(in);
-    if (!root.IsMap()) throw InputError(path, LineOf(root), "", "the document must be a mapping of keys");
-    return root;
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  }
-}
-}  // namespace
-
-YAML::Node LoadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open the file");
-  return Parse(in, path);
-}
+YAML::Node LoadFile(const std::string& path) { return ParseDocument(ReadFileBytes(path), path); }
 
 YAML::Node LoadText(const std::string& text, const std::string& display_name) {
-  std::istringstream in(text);
-  return Parse(in, display_name);
+  return ParseDocument(text, display_name);
 }
+
+namespace {
+
+// A value from the file as a message shows it: at most 40 characters.
+std::string Shorten(const std::string& s) { return s.size() > 40 ? s.substr(0, 40) + "..." : s; }
+std::string Quote(const std::string& s) { return "\"" + Shorten(s) + "\""; }
+
+std::string Sig(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", v);
+  return buf;
+}
+
+// Whether a decimal number that from_chars found out of range is too large (true) or too
+// small (false): the decimal exponent of its first non-zero digit decides. `s` matched the
+// from_chars grammar, so it is digits, at most one '.', and an optional exponent.
+bool TooLarge(std::string_view s) {
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.remove_prefix(1);
+  const std::size_t e = s.find_first_of("eE");
+  const std::string_view mantissa = s.substr(0, e);
+  long long exponent = 0;
+  if (e != std::string_view::npos) {
+    std::string_view digits = s.substr(e + 1);
+    const bool negative = !digits.empty() && digits[0] == '-';
+    if (!digits.empty() && (digits[0] == '-' || digits[0] == '+')) digits.remove_prefix(1);
+    for (char c : digits) exponent = std::min(exponent * 10 + (c - '0'), 1'000'000'000LL);  // saturates
+    if (negative) exponent = -exponent;
+  }
+  const std::size_t point = std::min(mantissa.find('.'), mantissa.size());
+  const std::size_t first = mantissa.find_first_not_of("0.");
+  if (first == std::string_view::npos) return false;
+  const long long order = first < point ? static_cast<long long>(point - first) - 1
+                                        : -static_cast<long long>(first - point);
+  return order + exponent > 0;
+}
+
+}  // namespace
 
 MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap()) FailAt(node_, "", "must be a mapping of keys");
-  std::map<std::string, int> seen;
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) FailAt(kv.first, "", "keys must be plain names");
     const std::string k = kv.first.Scalar();
-    if (seen.count(k)) FailAt(kv.first, k, "duplicate key (also at line " + std::to_string(seen[k]) + ")");
-    seen[k] = LineOf(kv.first);
+    if (key_lines_.count(k))
+      FailAt(kv.first, k, "duplicate key (also at line " + std::to_string(key_lines_[k]) + ")");
+    key_lines_[k] = LineOf(kv.first);
   }
 }
 
@@ -61,7 +84,11 @@ void MapReader::Fail(const std::string& key, const std::string& problem) const {
 
 void MapReader::FailAt(const YAML::Node& node, const std::string& key,
                        const std::string& problem) const {
-  throw InputError(file_, LineOf(node), KeyPath(key), problem);
+  // yaml-cpp places an empty value at the token after it (the next key); the key's line is
+  // where the reader should look.
+  const auto k = key_lines_.find(key);
+  const int line = node.IsNull() && k != key_lines_.end() ? k->second : LineOf(node);
+  throw InputError(file_, line, KeyPath(key), problem);
 }
 
 bool MapReader::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
@@ -75,20 +102,30 @@ YAML::Node MapReader::Get(const std::string& key) {
 
 double MapReader::ParseNumber(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) FailAt(n, key, "expected a number, found " + std::string(n.IsMap() ? "a mapping" : n.IsSequence() ? "a list" : "nothing"));
-  if (n.Tag() == "!") FailAt(n, key, "expected a number, found the quoted string \"" + n.Scalar() + "\"");
+  if (n.Tag() == "!") FailAt(n, key, "expected a number, found the quoted string " + Quote(n.Scalar()));
   const std::string& s = n.Scalar();
   std::string lower;
   for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (const char* special : {".nan", ".inf", "+.inf", "-.inf", "nan", "inf", "+inf", "-inf", "infinity", "-infinity"})
-    if (lower == special) FailAt(n, key, "must be finite, found \"" + s + "\"");
+    if (lower == special) FailAt(n, key, "must be finite, found " + Quote(s));
   double v = 0.0;
   const char* begin = s.data();
   const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, v);
-  if (ec != std::errc() || ptr != end || s.empty())
-    FailAt(n, key, "expected a number, found \"" + s + "\"");
-  if (!std::isfinite(v)) FailAt(n, key, "must be finite, found \"" + s + "\"");
+  if (begin != end && *begin == '+' && (begin + 1 == end || begin[1] != '-')) ++begin;  // "+-1" stays refused
+  const auto [ptr, ec] = std::from_chars(begin, end, v, std::chars_format::general);
+  if (ptr != end || s.empty() || (ec != std::errc() && ec != std::errc::result_out_of_range))
+    FailAt(n, key, "expected a number, found " + Quote(s));
+  if (ec == std::errc::result_out_of_range)
+    FailAt(n, key, TooLarge(s) ? "overflows double (largest " + Sig(std::numeric_limits<double>::max()) + "), found " + Quote(s)
+                               : "underflows to zero in double (smallest normal " + Sig(std::numeric_limits<double>::min()) +
+                                     "), found " + Quote(s));
+  if (!std::isfinite(v)) FailAt(n, key, "must be finite, found " + Quote(s));
+  // Subnormal numbers are refused: no physical quantity or coefficient in these files is
+  // below 2.2e-308 in magnitude, and a value that small is a typo or an overflow waiting to
+  // happen (pi / 1e-308, the Nyquist frequency of such a sample time, is infinite).
+  if (v != 0.0 && std::abs(v) < std::numeric_limits<double>::min())
+    FailAt(n, key, "is subnormal in double (below the smallest normal " + Sig(std::numeric_limits<double>::min()) +
+                       "), found " + Quote(s));
   return v;
 }
 
@@ -102,7 +139,7 @@ std::optional<double> MapReader::OptionalNumber(const std::string& key) {
 double MapReader::PositiveNumber(const std::string& key) {
   const YAML::Node n = Get(key);
   const double v = ParseNumber(n, key);
-  if (!(v > 0.0)) FailAt(n, key, "must be positive, found " + n.Scalar());
+  if (!(v > 0.0)) FailAt(n, key, "must be positive, found " + Shorten(n.Scalar()));
   return v;
 }
 
@@ -124,7 +161,8 @@ std::string MapReader::Choice(const std::string& key, const std::vector<std::str
     if (v == a) return v;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  FailAt(n, key, "must be one of {" + list + "}, found \"" + v + "\"");
+  FailAt(n, key, "must be one of {" + list + "}, found " +
+                     (n.IsScalar() ? Quote(v) : n.IsSequence() ? "a list" : n.IsMap() ? "a mapping" : "nothing"));
 }
 
 MapReader MapReader::Map(const std::string& key) {

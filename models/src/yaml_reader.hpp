@@ -1,7 +1,9 @@
 #pragma once
 // Strict reading of galata's YAML files. Every problem is reported as
 // `file:line: key.path: what is wrong`: unknown keys, missing keys, duplicate keys, values of
-// the wrong type, quoted numbers, NaN and infinities, and matrices of the wrong size.
+// the wrong type, quoted numbers, NaN and infinities, numbers that overflow, underflow or are
+// subnormal in double, and matrices of the wrong size.
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -14,8 +16,10 @@
 
 namespace galata::yaml {
 
-// Parses the file; a syntax error becomes an InputError at the offending line.
+// Reads and parses the file (see yaml_document.hpp for what is refused before any key is read);
+// a syntax error becomes an InputError at the offending line.
 YAML::Node LoadFile(const std::string& path);
+// The same for the text of a file; `display_name` stands for its path in messages.
 YAML::Node LoadText(const std::string& text, const std::string& display_name);
 
 class MapReader {
@@ -54,6 +58,7 @@ class MapReader {
   std::string file_;
   std::string path_;
   std::set<std::string> consumed_;
+  std::map<std::string, int> key_lines_;  // line of each key of this mapping
 };
 
 int LineOf(const YAML::Node& node);  // 1-based, 0 if unknown

@@ -1,7 +1,10 @@
 #pragma once
 // Loading aircraft models and linear systems from galata's YAML files. The loaders are strict:
-// unknown, missing or duplicate keys, wrong types, NaN/Inf, wrong matrix sizes and values that
-// cannot be physical are refused with an InputError reading `file:line: key: problem`.
+// unknown, missing or duplicate keys, wrong types, NaN/Inf, numbers that do not fit a normal
+// double, wrong matrix sizes and values that cannot be physical are refused, and so are files
+// that are not one plain YAML document of UTF-8 text (type tags, anchors and aliases, a second
+// document), with an InputError reading `file:line: key: problem`. Each *Text variant reads
+// the text of a file with the same checks; `display_name` stands for the path in messages.
 #include <string>
 
 #include "galata/core/state_space.hpp"
@@ -10,12 +13,12 @@
 namespace galata {
 
 AircraftModel LoadAircraftModel(const std::string& path);
-// The same from the text of a model file; `display_name` stands for the path in messages.
 AircraftModel LoadAircraftModelText(const std::string& text, const std::string& display_name);
 
 // A system file: A, B, C, D as lists of rows; optional states/inputs/outputs names and
 // sample_time_s (discrete time when present and positive).
 StateSpace LoadSystemFile(const std::string& path);
+StateSpace LoadSystemText(const std::string& text, const std::string& display_name);
 // A Riccati problem file: `type: continuous|discrete`, `A`, `B`, `Q`, `R` as lists of rows,
 // optional `S` (cross term, n x m) and `E` (descriptor, n x n). Sizes, symmetry of Q and R,
 // finiteness and unknown keys are checked; solvability is the solver's business.
@@ -25,6 +28,7 @@ struct RiccatiProblemFile {
   std::string description;
 };
 RiccatiProblemFile LoadRiccatiProblemFile(const std::string& path);
+RiccatiProblemFile LoadRiccatiProblemText(const std::string& text, const std::string& display_name);
 
 // Writes a system file that LoadSystemFile reads back exactly (values at 17 significant digits).
 void WriteSystemFile(const StateSpace& system, const std::string& path, const std::string& comment);
