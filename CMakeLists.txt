@@ -11,6 +11,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GALATA_WERROR "Treat compiler warnings as errors" ON)
 option(GALATA_BUILD_TESTS "Build the test suite" ON)
 option(GALATA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The loaders' libFuzzer targets (fuzz/); needs clang: use the `fuzz` preset, whose build preset
+# builds only those targets and what they link (core and models).
+option(GALATA_BUILD_FUZZERS "Build the libFuzzer targets" OFF)
 
 include(GNUInstallDirs)
 include(cmake/GalataOptions.cmake)
@@ -45,6 +48,9 @@ if(GALATA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 add_subdirectory(examples)
+if(GALATA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(GALATA_BUILD_TESTS)
   # Every test name the validation registry cites must exist in some test executable.

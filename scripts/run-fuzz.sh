@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Fuzzes every loader with libFuzzer: installs what is missing, configures and builds the `fuzz`
+# preset (clang-14, ASan + UBSan; only the fuzz targets, core and models), then runs each
+# target in turn for the given time, seeded with the malformed-input corpus
+# (tests/malformed/<loader>/) and the valid files in fuzz/seeds/<loader>/ and models/.
+#
+#   scripts/run-fuzz.sh [seconds-per-target]       (default 60)
+#
+# New inputs and crash artifacts go to a scratch directory, never into the repository:
+# $GALATA_FUZZ_DIR, default /tmp/galata-fuzz/<target>/{corpus,artifacts}. A finding stops the
+# script with libFuzzer's report and exit status; make the input a corpus file (and a line of
+# tests/malformed/manifest.txt), then fix the loader. Set GALATA_BUILD_LOCK to a lock file to
+# hold it during the build (machines where several builds share the cores).
+set -euo pipefail
+
+seconds="${1:-60}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+scratch="${GALATA_FUZZ_DIR:-/tmp/galata-fuzz}"
+
+bash "$root/scripts/install-deps.sh"
+cd "$root"
+cmake --preset fuzz >/dev/null
+if [ -n "${GALATA_BUILD_LOCK:-}" ]; then
+  flock "$GALATA_BUILD_LOCK" cmake --build --preset fuzz
+else
+  cmake --build --preset fuzz
+fi
+
+# -max_len: galata's files are a few KB (the NT-33A model is 3.6 KB); 16 KB leaves room to grow.
+# -timeout: a load takes milliseconds; 10 s is a hang. -rss_limit_mb: a load of a 16 KB input
+# stays far below 1 GB (yaml-cpp holds ~540 B per value).
+for loader in model system riccati; do
+  target="galata_fuzz_${loader}"
+  work="$scratch/$target"
+  mkdir -p "$work/corpus" "$work/artifacts"
+  seeds=("tests/malformed/$loader")
+  [ -d "fuzz/seeds/$loader" ] && seeds+=("fuzz/seeds/$loader")
+  if [ "$loader" = model ]; then cp models/nt33a/nt33a-fc1.yaml "$work/corpus/seed-nt33a-fc1.yaml"; fi
+  echo "run-fuzz: $target for ${seconds} s (scratch $work)"
+  "build/fuzz/fuzz/$target" "$work/corpus" "${seeds[@]}" \
+    -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=1024 \
+    -artifact_prefix="$work/artifacts/" -print_final_stats=1 2>"$work/log.txt" || {
+      status=$?
+      tail -60 "$work/log.txt"
+      echo "run-fuzz: $target found a problem (exit $status); the input is in $work/artifacts/" >&2
+      exit "$status"
+    }
+  grep -E '^stat::(number_of_executed_units|peak_rss_mb|new_units_added)' "$work/log.txt" | sed "s/^/run-fuzz: $target /"
+done
+echo "run-fuzz: no finding in ${seconds} s per target"
