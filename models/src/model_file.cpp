@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "galata/core/errors.hpp"
+#include "yaml_document.hpp"
 #include "yaml_reader.hpp"
 
 namespace galata {
@@ -15,7 +16,7 @@ namespace {
 // Wraps a model-level validation failure with the file it came from.
 [[noreturn]] void Rethrow(const std::string& file, const YAML::Node& node, const std::string& key,
                           const std::exception& e) {
-  throw InputError(file, yaml::LineOf(node), key, e.what());
+  yaml::ThrowInputError(file, yaml::LineOf(node), key, e.what());
 }
 
 }  // namespace

@@ -41,6 +41,9 @@ void CheckText(std::string_view text, const std::string& name) {
     const unsigned char c = s[i];
     if (c == '\n') ++line;
     if (c < 0x80) {
+      // yaml-cpp counts lines by LF: a bare CR would make every line number wrong.
+      if (c == '\r' && (i + 1 == n || s[i + 1] != '\n'))
+        throw InputError(name, line, "", "a carriage return without a line feed (line ends must be LF or CRLF)");
       if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
         throw InputError(name, line, "", "is not a text file: control byte " + Hex(c));
       ++i;
@@ -121,7 +124,7 @@ class StrictHandler final : public YAML::EventHandler {
   };
 
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& key, const std::string& problem) const {
-    throw InputError(name_, mark.is_null() ? 0 : mark.line + 1, key, problem);
+    ThrowInputError(name_, mark.is_null() ? 0 : mark.line + 1, key, problem);
   }
 
   // The source text at a mark, up to the next blank or separator (a tag, an anchor, an alias).
@@ -197,6 +200,29 @@ class StrictHandler final : public YAML::EventHandler {
 
 }  // namespace
 
+std::string Printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7F) {
+      out += "\\x" + Hex(c).substr(2);
+    } else if (c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) <= 0x9F &&
+               static_cast<unsigned char>(text[i + 1]) >= 0x80) {
+      out += "\\u00" + Hex(static_cast<unsigned char>(text[++i])).substr(2);
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+void ThrowInputError(const std::string& file, int line, const std::string& key, const std::string& problem) {
+  throw InputError(file, line, Printable(key), Printable(problem));
+}
+
 std::string ReadFileBytes(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "is a directory, not a file");
@@ -236,7 +262,7 @@ YAML::Node ParseDocument(const std::string& text, const std::string& display_nam
     if (!root.IsMap()) throw InputError(display_name, 0, "", "the document must be a mapping of keys");
     return root;
   } catch (const YAML::Exception& e) {
-    throw InputError(display_name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    ThrowInputError(display_name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
 }
 

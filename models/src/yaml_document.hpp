@@ -5,6 +5,7 @@
 // `file:line: key.path: problem`, the key path written as MapReader writes it (`A[2][1]`).
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,12 +22,20 @@ inline constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
 inline constexpr long kMaxValues = 1'000'000;
 inline constexpr int kMaxDepth = 32;
 
+// Text from a file as a message prints it: control characters (C0, DEL and the C1 range
+// U+0080..U+009F) written as escapes (\t, \x1B, \u009B), so that nothing read from a file
+// reaches a terminal as a control sequence.
+std::string Printable(std::string_view text);
+// Throws the InputError `file:line: key: problem` with the key and the problem Printable.
+[[noreturn]] void ThrowInputError(const std::string& file, int line, const std::string& key,
+                                  const std::string& problem);
+
 // The file's bytes. Refuses a missing or unreadable file (with the system's reason), a
 // directory and a file larger than kMaxFileBytes.
 std::string ReadFileBytes(const std::string& path);
 
-// Checks `text` (UTF-8, no control characters but tab and line breaks; a UTF-8 byte-order
-// mark is skipped) and parses it event by event, refusing an empty file, explicit tags, anchors,
+// Checks `text` (UTF-8, no control characters but tab and LF or CRLF line ends; a UTF-8
+// byte-order mark is skipped) and parses it event by event, refusing an empty file, explicit tags, anchors,
 // aliases, a second document, nesting deeper than kMaxDepth, more than kMaxValues values and a
 // root that is not a mapping; then builds and returns the root node.
 YAML::Node ParseDocument(const std::string& text, const std::string& display_name);

@@ -88,7 +88,7 @@ void MapReader::FailAt(const YAML::Node& node, const std::string& key,
   // where the reader should look.
   const auto k = key_lines_.find(key);
   const int line = node.IsNull() && k != key_lines_.end() ? k->second : LineOf(node);
-  throw InputError(file_, line, KeyPath(key), problem);
+  ThrowInputError(file_, line, KeyPath(key), problem);
 }
 
 bool MapReader::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }

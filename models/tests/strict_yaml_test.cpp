@@ -128,6 +128,22 @@ TEST(StrictYaml, RefusesTextThatIsNotUtf8AtItsLine) {
   ExpectSystemRefused("\xFF\xFE" "A\0:\0", 0, "", "UTF-16");
 }
 
+TEST(StrictYaml, RefusesACarriageReturnWithoutALineFeedAndAcceptsCrlf) {
+  std::string crlf;
+  for (char c : std::string(kSystem)) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  EXPECT_EQ(LoadSystemFile(WriteTemp("crlf.yaml", crlf)).A(1, 0), -2.0);
+  ExpectSystemRefused(std::string(kSystem) + "description: a\rb\n", 11, "", "a carriage return without a line feed");
+  ExpectSystemRefused("&\r", 1, "", "a carriage return without a line feed");  // galata_fuzz_system's first finding
+}
+
+// A key or value read from the file reaches the message with its control characters escaped
+// (galata_fuzz_system found an anchor name holding a raw CR).
+TEST(StrictYaml, MessagesEscapeControlCharactersReadFromTheFile) {
+  ExpectSystemRefused(std::string(kSystem) + "\"a\\e[2J\\x9b\\tb\": 1\n", 11, "a\\x1B[2J\\u009B\\tb", "unknown key");
+  ExpectSystemRefused(std::string(kSystem) + "sample_time_s: \"\\a\"\n", 11, "sample_time_s",
+                      "expected a number, found the quoted string \"\\x07\"");
+}
+
 TEST(StrictYaml, AcceptsUtf8TextAndAByteOrderMark) {
   const std::string path = WriteTemp("bom.yaml", "\xEF\xBB\xBF" + std::string(kSystem) + "description: Zürich, 30 °C\n");
   EXPECT_EQ(LoadSystemFile(path).A(1, 1), -3.0);
