@@ -109,6 +109,17 @@ TEST(StrictYaml, EveryLoaderRefusesAnUnreadableFile) {
   for (const auto& l : Loaders()) ExpectRefused(l, path, 0, "", "Permission denied");
 }
 
+// A read that fails after the open (EIO from /proc/self/mem at address 0), as root too.
+TEST(StrictYaml, EveryLoaderReportsAReadErrorWithTheSystemsReason) {
+  if (!std::filesystem::exists("/proc/self/mem")) GTEST_SKIP() << "no /proc/self/mem";
+  for (const auto& l : Loaders()) ExpectRefused(l, "/proc/self/mem", 0, "", "cannot read the file: Input/output error");
+}
+
+// A device or a pipe that never ends is refused at the size limit instead of exhausting memory.
+TEST(StrictYaml, EveryLoaderRefusesAnEndlessFileAtTheSizeLimit) {
+  for (const auto& l : Loaders()) ExpectRefused(l, "/dev/zero", 0, "", "larger than 64 MiB");
+}
+
 TEST(StrictYaml, EveryLoaderRefusesAnEmptyFileAsEmpty) {
   for (const auto& l : Loaders()) {
     ExpectRefused(l, WriteTemp("empty.yaml", ""), 0, "", "the file is empty");
