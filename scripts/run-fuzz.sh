@@ -26,7 +26,8 @@ else
   cmake --build --preset fuzz
 fi
 
-# -max_len: galata's files are a few KB (the NT-33A model is 3.6 KB); 16 KB leaves room to grow.
+# -dict: YAML's syntax and the formats' keys (fuzz/yaml.dict). -max_len: galata's files are a
+# few KB (the NT-33A model is 3.6 KB); 16 KB leaves room to grow.
 # -timeout: a load takes milliseconds; 10 s is a hang. -rss_limit_mb: a load of a 16 KB input
 # stays far below 1 GB (yaml-cpp holds ~540 B per value).
 for loader in model system riccati; do
@@ -38,7 +39,7 @@ for loader in model system riccati; do
   if [ "$loader" = model ]; then cp models/nt33a/nt33a-fc1.yaml "$work/corpus/seed-nt33a-fc1.yaml"; fi
   echo "run-fuzz: $target for ${seconds} s (scratch $work)"
   "build/fuzz/fuzz/$target" "$work/corpus" "${seeds[@]}" \
-    -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=1024 \
+    -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=1024 -dict=fuzz/yaml.dict \
     -artifact_prefix="$work/artifacts/" -print_final_stats=1 2>"$work/log.txt" || {
       status=$?
       tail -60 "$work/log.txt"
