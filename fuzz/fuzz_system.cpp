@@ -1,15 +1,35 @@
 // libFuzzer target: the system-file loader on arbitrary bytes.
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "fuzz_support.hpp"
 #include "galata/models/model_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return galata::fuzz::FuzzLoader(data, size, galata::LoadSystemText, [](const galata::StateSpace& s) {
+  const std::string comment(reinterpret_cast<const char*>(data), std::min<std::size_t>(size, 64));
+  return galata::fuzz::FuzzLoader(data, size, galata::LoadSystemText, [&](const galata::StateSpace& s) {
     s.Validate();  // sizes and finiteness
     galata::fuzz::Require(s.num_states() > 0 && s.num_inputs() > 0 && s.num_outputs() > 0, "a system has states, inputs and outputs");
     if (s.is_discrete())
       galata::fuzz::Require(std::isfinite(std::numbers::pi / s.sample_time_s), "the Nyquist frequency pi/Ts is finite");
+    // What the writer writes, the loader reads back exactly, whatever the names and the comment
+    // (here the input's first bytes, as a model's name reaches `galata modes --write-system`).
+    const std::string text = galata::SystemFileText(s, comment);
+    galata::StateSpace r;
+    try {
+      r = galata::LoadSystemText(text, "fuzz-written.yaml");
+    } catch (const std::exception& e) {
+      galata::fuzz::Finding(std::string("the written system file is refused: ") + e.what() + "\n" + text);
+    }
+    auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+      return a.rows() == b.rows() && a.cols() == b.cols() &&
+             std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+    };
+    galata::fuzz::Require(same(r.A, s.A) && same(r.B, s.B) && same(r.C, s.C) && same(r.D, s.D) &&
+                              r.sample_time_s == s.sample_time_s && r.states == s.states && r.inputs == s.inputs &&
+                              r.outputs == s.outputs,
+                          "the written system file reads back bit for bit:\n" + text);
   });
 }

@@ -1,9 +1,12 @@
 #include "galata/models/model_file.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
 
 #include "galata/core/errors.hpp"
 #include "yaml_document.hpp"
@@ -197,16 +200,50 @@ StateSpace LoadSystemText(const std::string& text, const std::string& display_na
   return ReadSystem(yaml::LoadText(text, display_name), display_name);
 }
 
-void WriteSystemFile(const StateSpace& s, const std::string& path, const std::string& comment) {
+namespace {
+// A name as the system-file loader reads it back unchanged: plain when it is made of letters,
+// digits and _.+/- (not first '-') and is not a word YAML reads as null; otherwise double-quoted,
+// with '"' and '\\' escaped and control characters written \xNN (YAML's escape for U+00NN).
+std::string YamlName(const std::string& name) {
+  constexpr std::string_view kPlain = "_.+/-";
+  bool plain = !name.empty() && name[0] != '-' && name != "null" && name != "Null" && name != "NULL";
+  for (char c : name) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || kPlain.find(c) != std::string_view::npos);
+  if (plain) return name;
+  char hex[8];
+  std::string out = "\"";
+  for (std::size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    const std::size_t length = yaml::Utf8Length(std::string_view(name).substr(i));
+    if (length == 0) throw std::invalid_argument("WriteSystemFile: the name \"" + yaml::Printable(name) + "\" is not UTF-8 text");
+    const bool c1 = c == 0xC2 && static_cast<unsigned char>(name[i + 1]) <= 0x9F;
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7F || c1) {
+      std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned>(c1 ? static_cast<unsigned char>(name[i + 1]) : c));
+      out += hex;
+    } else {
+      out.append(name, i, length);
+    }
+    i += length;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+std::string SystemFileText(const StateSpace& s, const std::string& comment) {
   s.Validate();
   std::ostringstream os;
   os << std::setprecision(17);
   std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) os << "# " << line << "\n";
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    os << "# " << yaml::Printable(line) << "\n";  // the loader refuses control characters, even in comments
+  }
   auto names = [&](const char* key, const std::vector<std::string>& v) {
     if (v.empty()) return;
     os << key << ": [";
-    for (std::size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v[i];
+    for (std::size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << YamlName(v[i]);
     os << "]\n";
   };
   auto matrix = [&](const char* key, const Eigen::MatrixXd& m) {
@@ -225,9 +262,14 @@ void WriteSystemFile(const StateSpace& s, const std::string& path, const std::st
   matrix("B", s.B);
   matrix("C", s.C);
   matrix("D", s.D);
+  return os.str();
+}
+
+void WriteSystemFile(const StateSpace& s, const std::string& path, const std::string& comment) {
+  const std::string text = SystemFileText(s, comment);
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << os.str();
+  out << text;
   if (!out) throw std::runtime_error("failed writing " + path);
 }
 

@@ -22,9 +22,13 @@ inline constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
 inline constexpr long kMaxValues = 1'000'000;
 inline constexpr int kMaxDepth = 32;
 
+// The length of the UTF-8 sequence that starts `text` (1 for ASCII); 0 when it is not valid
+// UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF) or `text` is empty.
+std::size_t Utf8Length(std::string_view text);
+
 // Text from a file as a message prints it: control characters (C0, DEL and the C1 range
-// U+0080..U+009F) written as escapes (\t, \x1B, \u009B), so that nothing read from a file
-// reaches a terminal as a control sequence.
+// U+0080..U+009F) and bytes that are not UTF-8 written as escapes (\t, \x1B, \u009B, \xFF), so
+// that nothing read from a file reaches a terminal as a control sequence.
 std::string Printable(std::string_view text);
 // Throws the InputError `file:line: key: problem` with the key and the problem Printable.
 [[noreturn]] void ThrowInputError(const std::string& file, int line, const std::string& key,

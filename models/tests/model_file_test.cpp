@@ -214,6 +214,42 @@ TEST(SystemFile, WriteThenReadIsBitExact) {
   EXPECT_EQ(r.states, s.states);
 }
 
+// galata_fuzz_system's round trip: names that YAML would split or read as null, and a comment
+// holding control characters, a bare CR or bytes that are not UTF-8, came back refused or changed.
+TEST(SystemFile, WriteThenReadKeepsNamesThatNeedQuotesInYaml) {
+  StateSpace s;
+  s.A = Eigen::MatrixXd::Identity(12, 12);
+  s.B = Eigen::MatrixXd::Ones(12, 1);
+  s.C = Eigen::MatrixXd::Ones(1, 12);
+  s.D = Eigen::MatrixXd::Zero(1, 1);
+  s.states = {"beta (rad)", "p: roll rate", "r, yaw rate", "[phi]", "~", "null", "", "-", "tab\there",
+              "say \"hi\"\\", "φ", "c1\u0085x"};
+  s.inputs = {"#aileron"};
+  s.outputs = {"phi_rad"};
+  const StateSpace r = LoadSystemText(SystemFileText(s, "names"), "written.yaml");
+  EXPECT_EQ(r.states, s.states);
+  EXPECT_EQ(r.inputs, s.inputs);
+  EXPECT_EQ(r.outputs, s.outputs);
+  EXPECT_NE(SystemFileText(s, "").find("outputs: [phi_rad]"), std::string::npos) << "plain names stay plain";
+}
+
+TEST(SystemFile, WriteThenReadKeepsTheSystemWhateverTheComment) {
+  StateSpace s;
+  s.A = Eigen::MatrixXd::Constant(1, 1, -1.0);
+  s.B = s.C = s.D = Eigen::MatrixXd::Ones(1, 1);
+  const std::string comment = std::string("model \x07 bell\r\nsecond\rline\ttab\n\xff\xfe not UTF-8 \xe2\x82") + '\0' + "end";
+  const std::string text = SystemFileText(s, comment);
+  const StateSpace r = LoadSystemText(text, "written.yaml");
+  EXPECT_EQ(r.A(0, 0), -1.0) << text;
+}
+
+TEST(SystemFile, WriterRefusesANameThatIsNotUtf8) {
+  StateSpace s;
+  s.A = s.B = s.C = s.D = Eigen::MatrixXd::Ones(1, 1);
+  s.states = {"caf\xe9"};
+  EXPECT_THROW(SystemFileText(s, ""), std::invalid_argument);
+}
+
 // ----- Riccati problem files
 constexpr const char* kCare = R"(type: continuous
 A: [[0, 1], [0, 0]]

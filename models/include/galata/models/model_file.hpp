@@ -30,7 +30,9 @@ struct RiccatiProblemFile {
 RiccatiProblemFile LoadRiccatiProblemFile(const std::string& path);
 RiccatiProblemFile LoadRiccatiProblemText(const std::string& text, const std::string& display_name);
 
-// Writes a system file that LoadSystemFile reads back exactly (values at 17 significant digits).
+// Writes a system file that LoadSystemFile reads back exactly (values at 17 significant digits),
+// `comment` as its first lines; SystemFileText returns the text that WriteSystemFile writes.
 void WriteSystemFile(const StateSpace& system, const std::string& path, const std::string& comment);
+std::string SystemFileText(const StateSpace& system, const std::string& comment);
 
 }  // namespace galata
