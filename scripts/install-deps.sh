@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package galata needs to build, test and benchmark.
+# Installs every Debian 12 package galata needs to build, test, benchmark and fuzz.
 # This list is the only place the project's dependencies are named. Idempotent: only
 # packages that are missing are passed to apt-get, so a second run does nothing.
 set -euo pipefail
