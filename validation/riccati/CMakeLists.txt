@@ -24,6 +24,7 @@ add_library(galata_riccati_collections
   src/darex.cpp
   src/benchmark_report.cpp
   src/validation_plan.cpp
+  src/weakly_controllable.cpp
   "${galata_riccati_embedded}"
 )
 add_library(galata::riccati_collections ALIAS galata_riccati_collections)
