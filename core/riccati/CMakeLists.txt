@@ -8,8 +8,13 @@ add_library(galata_riccati
   src/lyapunov.cpp
   src/residual.cpp
   src/scaling.cpp
+  src/chord_factor.cpp
   src/subspace.cpp
+  src/doubling.cpp
+  src/closed_loop.cpp
+  src/evidence.cpp
   src/diagnosis.cpp
+  src/attempt.cpp
   src/riccati_engine.cpp
   src/care.cpp
   src/dare.cpp

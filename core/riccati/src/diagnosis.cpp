@@ -2,107 +2,156 @@
 
 #include <cmath>
 #include <complex>
-#include <sstream>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
+#include "format.hpp"
 #include "lapack.hpp"
+#include "power_of_two.hpp"
 
 namespace galata::riccati::detail {
 
 namespace {
 
-constexpr double kRankTolerance = 1e-8;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Modes closer than this (relative to ||A||) to the boundary count as on it, and closer than
+// this to each other as one mode: a band for choosing which modes to test, not a verdict.
+constexpr double kModeBand = 1e-8;
 
 std::vector<std::complex<double>> DistinctModes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& E,
-                                                bool has_e) {
+                                                bool has_e, double scale) {
   int info = 0;
   const Eigen::VectorXcd all = has_e ? GeneralizedEigenvalues(A, E, info) : Eigenvalues(A, info);
   std::vector<std::complex<double>> modes;
   if (info != 0) return modes;
-  const double scale = A.norm() + 1.0;
   for (Eigen::Index i = 0; i < all.size(); ++i) {
-    if (!std::isfinite(all(i).real())) continue;
+    if (!std::isfinite(all(i).real()) || !std::isfinite(all(i).imag())) continue;
     bool seen = false;
-    for (const auto& mode : modes) seen = seen || std::abs(mode - all(i)) <= 1e-8 * scale;
+    for (const auto& mode : modes) seen = seen || std::abs(mode - all(i)) <= kModeBand * scale;
     if (!seen) modes.push_back(all(i));
   }
   return modes;
 }
 
-double SmallestSingularValue(const Eigen::MatrixXcd& M) {
-  // Singular values only; the smaller dimension gives the rank deficiency.
-  Eigen::BDCSVD<Eigen::MatrixXcd> svd(M.rows() <= M.cols() ? Eigen::MatrixXcd(M.adjoint()) : M);
-  const Eigen::VectorXd sv = svd.singularValues();
-  return sv.size() > 0 ? sv(sv.size() - 1) : 0.0;
+// The smallest singular value of [A - lambda E, B] (stack = false) or [A - lambda E; C]
+// (stack = true), in real arithmetic for a real lambda.
+double SmallestSingularValue(const Eigen::MatrixXd& A, const Eigen::MatrixXd& E,
+                             const Eigen::MatrixXd& side, std::complex<double> lambda, bool stack) {
+  const Eigen::Index n = A.rows(), k = stack ? side.rows() : side.cols();
+  auto smallest = [](const auto& M) {
+    using Matrix = std::decay_t<decltype(M)>;
+    // Singular values only; the smaller dimension gives the rank deficiency.
+    Eigen::BDCSVD<Matrix> svd(M.rows() <= M.cols() ? Matrix(M.adjoint()) : M);
+    const Eigen::VectorXd sv = svd.singularValues();
+    return sv.size() > 0 ? sv(sv.size() - 1) : 0.0;
+  };
+  if (lambda.imag() == 0.0) {
+    Eigen::MatrixXd M = stack ? Eigen::MatrixXd(n + k, n) : Eigen::MatrixXd(n, n + k);
+    M.topLeftCorner(n, n) = A - lambda.real() * E;
+    if (stack) M.bottomRows(k) = side;
+    else M.rightCols(k) = side;
+    return smallest(M);
+  }
+  using C = std::complex<double>;
+  Eigen::MatrixXcd M = stack ? Eigen::MatrixXcd(n + k, n) : Eigen::MatrixXcd(n, n + k);
+  M.topLeftCorner(n, n) = A.cast<C>() - lambda * E.cast<C>();
+  if (stack) M.bottomRows(k) = side.cast<C>();
+  else M.rightCols(k) = side.cast<C>();
+  return smallest(M);
 }
 
-std::string Format(std::complex<double> z) {
-  std::ostringstream os;
-  os.precision(6);
-  os << z.real() << (z.imag() < 0 ? " - " : " + ") << std::abs(z.imag()) << "i";
-  return os.str();
+// side brought to the Frobenius norm of [A E] by a power of two (exact; the rank test does not
+// depend on the input or output scaling, the size of sigma_min does).
+Eigen::MatrixXd Balanced(const Eigen::MatrixXd& side, double norm_ae) {
+  const double norm = SafeNorm(side);
+  if (!(norm > 0.0)) return side;
+  return Ldexp(side, NearestLog2(norm_ae / SafeNorm(side)));
 }
 
 }  // namespace
 
-std::optional<Diagnosis> DiagnoseStructure(Equation equation, const Coefficients& c) {
+Diagnosis DiagnoseStructure(Equation equation, const Coefficients& c, const Scaling& scaling,
+                            double boundary_factor) {
   const bool discrete = equation == Equation::kDare;
-  const Eigen::Index n = c.A.rows(), m = c.B.cols();
-  auto pencil_at = [&](const Eigen::MatrixXd& A, std::complex<double> lambda) {
-    return Eigen::MatrixXcd(A.cast<std::complex<double>>() - lambda * c.E.cast<std::complex<double>>());
-  };
-  const double scale = std::sqrt(c.A.squaredNorm() + c.E.squaredNorm() + c.B.squaredNorm());
+  const Coefficients s = scaling.Apply(c);
+  const Eigen::Index n = s.A.rows();
+  // Eigenvalues in the caller's units: the CARE's time scaling divides them by alpha.
+  const double to_caller = scaling.alpha;
+  Eigen::MatrixXd AE(n, 2 * n);
+  AE << s.A, s.E;
+  const double norm_ae = SafeNorm(AE);
+  const double tolerance = boundary_factor * static_cast<double>(n) * kEps * norm_ae;
+  const std::string tolerance_text = Sig(boundary_factor) + " n eps ||[A E]||_F = " +
+                                     Sig(tolerance) + " (balanced coordinates)";
+  const double mode_scale = norm_ae / std::sqrt(static_cast<double>(n));
+  Diagnosis out;
   // Stabilisability: every mode on or beyond the boundary must be controllable.
-  for (const auto& lambda : DistinctModes(c.A, c.E, c.has_e)) {
-    const bool beyond = discrete ? std::abs(lambda) >= 1.0 - 1e-8
-                                 : lambda.real() >= -1e-8 * (std::abs(lambda) + 1.0);
+  const Eigen::MatrixXd B = Balanced(s.B, norm_ae);
+  double weakest = std::numeric_limits<double>::infinity();
+  std::complex<double> weakest_mode;
+  for (const auto& lambda : DistinctModes(s.A, s.E, s.has_e, mode_scale)) {
+    const bool beyond = discrete ? std::abs(lambda) >= 1.0 - kModeBand
+                                 : lambda.real() >= -kModeBand * (std::abs(lambda) + mode_scale);
     if (!beyond) continue;
-    Eigen::MatrixXcd M(n, n + m);
-    M.leftCols(n) = pencil_at(c.A, lambda);
-    M.rightCols(m) = c.B.cast<std::complex<double>>();
-    const double smin = SmallestSingularValue(M);
-    if (smin <= kRankTolerance * scale) {
-      std::ostringstream os;
-      os.precision(3);
-      os << "(A, B) is not stabilisable: the mode at " << Format(lambda)
-         << " is uncontrollable to within the PBH tolerance (sigma_min([A - lambda E, B]) = "
-         << smin << " <= 1e-8 * ||[A E B]||_F = " << kRankTolerance * scale << ")";
-      return Diagnosis{RiccatiStatus::kNotStabilisable, os.str()};
+    const double smin = SmallestSingularValue(s.A, s.E, B, lambda, false);
+    if (smin <= tolerance) {
+      out.status = RiccatiStatus::kNotStabilisable;
+      out.message = "(A, B) is not stabilisable: the mode at " + Sig(lambda * to_caller, 6) +
+                    " is uncontrollable to within rounding (sigma_min([A - lambda E, B]) = " +
+                    Sig(smin) + " <= " + tolerance_text + ")";
+      return out;
+    }
+    if (smin < weakest) {
+      weakest = smin;
+      weakest_mode = lambda;
     }
   }
   // Detectability on the boundary, with the cross term folded into A and Q.
-  Eigen::MatrixXd Ahat = c.A, Qhat = c.Q;
-  if (c.has_s) {
-    Eigen::LLT<Eigen::MatrixXd> llt(c.R);
-    if (llt.info() != Eigen::Success) return std::nullopt;
-    const Eigen::MatrixXd RinvSt = llt.solve(c.S.transpose());
-    Ahat -= c.B * RinvSt;
-    Qhat -= c.S * RinvSt;
-  }
-  const double qscale = std::sqrt(Ahat.squaredNorm() + c.E.squaredNorm() + Qhat.squaredNorm());
-  for (const auto& lambda : DistinctModes(Ahat, c.E, c.has_e)) {
-    const double distance =
-        discrete ? std::abs(std::abs(lambda) - 1.0) : std::abs(lambda.real());
-    const double band = discrete ? 1e-8 : 1e-8 * (std::abs(lambda) + 1.0);
-    if (distance > band) continue;
-    Eigen::MatrixXcd M(2 * n, n);
-    M.topRows(n) = pencil_at(Ahat, lambda);
-    M.bottomRows(n) = Qhat.cast<std::complex<double>>();
-    const double smin = SmallestSingularValue(M);
-    if (smin <= kRankTolerance * qscale) {
-      std::ostringstream os;
-      os.precision(3);
-      os << "(Q, A) is not detectable on the " << (discrete ? "unit circle" : "imaginary axis")
-         << ": the mode at " << Format(lambda)
-         << " is unobservable to within the PBH tolerance (sigma_min([A - lambda E; Q]) = "
-         << smin << " <= 1e-8 * ||[A E Q]||_F = " << kRankTolerance * qscale << ")";
-      return Diagnosis{RiccatiStatus::kNotDetectable, os.str()};
+  Eigen::MatrixXd Ahat = s.A, Qhat = s.Q;
+  bool detectability = true;
+  if (s.has_s) {
+    Eigen::LLT<Eigen::MatrixXd> llt(s.R);
+    detectability = llt.info() == Eigen::Success;
+    if (detectability) {
+      const Eigen::MatrixXd RinvSt = llt.solve(s.S.transpose());
+      Ahat -= s.B * RinvSt;
+      Qhat -= s.S * RinvSt;
     }
   }
-  return std::nullopt;
+  if (detectability) {
+    Eigen::MatrixXd AhatE(n, 2 * n);
+    AhatE << Ahat, s.E;
+    const double norm_hat = SafeNorm(AhatE);
+    const double q_tolerance = boundary_factor * static_cast<double>(n) * kEps * norm_hat;
+    const Eigen::MatrixXd Qb = Balanced(Qhat, norm_hat);
+    const double hat_scale = norm_hat / std::sqrt(static_cast<double>(n));
+    for (const auto& lambda : DistinctModes(Ahat, s.E, s.has_e, hat_scale)) {
+      const double distance =
+          discrete ? std::abs(std::abs(lambda) - 1.0) : std::abs(lambda.real());
+      const double band = discrete ? kModeBand : kModeBand * (std::abs(lambda) + hat_scale);
+      if (distance > band) continue;
+      const double smin = SmallestSingularValue(Ahat, s.E, Qb, lambda, true);
+      if (smin <= q_tolerance) {
+        out.status = RiccatiStatus::kNotDetectable;
+        out.message = std::string("(Q, A) is not detectable on the ") +
+                      (discrete ? "unit circle" : "imaginary axis") + ": the mode at " +
+                      Sig(lambda * to_caller, 6) +
+                      " is unobservable to within rounding (sigma_min([A - lambda E; Q]) = " +
+                      Sig(smin) + " <= " + Sig(boundary_factor) + " n eps ||[A E]||_F = " +
+                      Sig(q_tolerance) + " (balanced coordinates))";
+        return out;
+      }
+    }
+  }
+  if (std::isfinite(weakest))
+    out.message = "(A, B) is not shown unstabilisable: its least controllable mode on or beyond "
+                  "the boundary, at " + Sig(weakest_mode * to_caller, 6) +
+                  ", has sigma_min([A - lambda E, B]) = " + Sig(weakest) + " (relative " +
+                  Sig(weakest / norm_ae) + "), above " + tolerance_text;
+  return out;
 }
 
 }  // namespace galata::riccati::detail

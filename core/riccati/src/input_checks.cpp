@@ -1,6 +1,7 @@
 #include "input_checks.hpp"
 
-#include <sstream>
+#include "format.hpp"
+
 #include <stdexcept>
 
 namespace galata::riccati::detail {
@@ -33,12 +34,10 @@ void RequireSymmetric(const char* function, const char* name, const Eigen::Matri
   const double scale = M.cwiseAbs().maxCoeff();
   const double asymmetry = (M - M.transpose()).cwiseAbs().maxCoeff();
   if (asymmetry > 1e-10 * scale) {
-    std::ostringstream os;
-    os.precision(3);
-    os << function << ": " << name << " (" << SizeText(M)
-       << ") must be symmetric; max |" << name << " - " << name << "'| = " << asymmetry
-       << " against a largest entry of " << scale;
-    throw std::invalid_argument(os.str());
+    throw std::invalid_argument(std::string(function) + ": " + name + " (" + SizeText(M) +
+                                ") must be symmetric; max |" + name + " - " + name +
+                                "'| = " + Sig(asymmetry) + " against a largest entry of " +
+                                Sig(scale));
   }
 }
 

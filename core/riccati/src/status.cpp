@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "format.hpp"
 #include "galata/riccati/options.hpp"
 
 namespace galata::riccati {
@@ -13,6 +14,7 @@ const char* ToString(RiccatiStatus status) {
     case RiccatiStatus::kNotRun: return "not run";
     case RiccatiStatus::kSolved: return "solved";
     case RiccatiStatus::kResidualTooLarge: return "residual too large";
+    case RiccatiStatus::kNotFoundToAccuracy: return "not found to the required accuracy";
     case RiccatiStatus::kNotStabilisable: return "not stabilisable";
     case RiccatiStatus::kNotDetectable: return "not detectable";
     case RiccatiStatus::kEigenvaluesOnBoundary: return "eigenvalues on the stability boundary";
@@ -53,15 +55,15 @@ void RiccatiOptions::Validate() const {
   };
   auto positive = [&](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v))
-      fail(std::string(name) + " must be finite and positive, is " + std::to_string(v));
+      fail(std::string(name) + " must be finite and positive, is " + detail::Sig(v, 6));
   };
   positive(residual_tolerance, "residual_tolerance");
   if (residual_tolerance >= 1.0)
     fail("residual_tolerance must be below 1 (a normalized residual of 1 means no agreement), is " +
-         std::to_string(residual_tolerance));
+         detail::Sig(residual_tolerance, 6));
   if (!(refinement_target >= 0.0) || !std::isfinite(refinement_target))
     fail("refinement_target must be finite and non-negative, is " +
-         std::to_string(refinement_target));
+         detail::Sig(refinement_target, 6));
   if (max_refinement_iterations < 0 || max_refinement_iterations > 100)
     fail("max_refinement_iterations must be in [0, 100], is " +
          std::to_string(max_refinement_iterations));

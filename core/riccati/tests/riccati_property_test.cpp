@@ -1,7 +1,10 @@
 // Properties over a family of deterministic pseudo-random problems: every answer is symmetric,
 // stabilising and has a rounding-level residual; the routes agree; a state transformation
 // transforms the solution by congruence.
+#include <cmath>
+#include <limits>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +84,90 @@ TEST(DareProperty, RandomProblemsGiveSymmetricStabilisingSolutionsOnEveryRoute) 
       else
         EXPECT_TRUE(MatrixNear(*r.solution, reference, 0.0, 20.0 * r.condition_estimate * 1e-14))
             << "seed " << seed;
+    }
+  }
+}
+
+// Issue 17, item 4: one coefficient at a time at an extreme but finite scale, the others at
+// their base values (CARE a = b = q = r = e = 1; DARE a = 2, b = q = r = e = 1), solved on
+// every route that applies and compared with the scalar closed forms (in long double). The
+// DARE's A goes to 1e100 only: at 1e155 its X, about a^2, is not representable.
+struct ScalarCase {
+  const char* name;
+  long double a, b, q, r, e;
+};
+
+void ExpectScalarClosedForm(const RiccatiResult& res, const testing::ScalarClosedForm& exact,
+                            double open_loop_scale) {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  ASSERT_TRUE(res.solved()) << ToString(res.status) << ": " << res.message;
+  const double x = static_cast<double>(exact.x), pole = static_cast<double>(exact.pole);
+  const double bound =
+      10.0 * res.condition_estimate * std::max(res.normalized_residual, kEps) + 4.0 * kEps;
+  EXPECT_LE(std::abs((*res.solution)(0, 0) - x), bound * std::abs(x))
+      << "X = " << (*res.solution)(0, 0) << ", closed form " << x;
+  // The pole a - bK cancels when bK is close to a: absolute rounding of the open loop's scale.
+  EXPECT_NEAR(res.closed_loop_eigenvalues(0).real(), pole,
+              1e-13 * std::abs(pole) + 8.0 * kEps * open_loop_scale);
+  EXPECT_TRUE(std::isfinite(res.condition_estimate));
+  EXPECT_TRUE(std::isfinite(res.residual_floor_estimate));
+  EXPECT_EQ(res.message.find("inf"), std::string::npos) << res.message;
+}
+
+MatrixXd Scalar(long double v) { return MatrixXd::Constant(1, 1, static_cast<double>(v)); }
+
+TEST(CareProperty, ExtremeScalesOfEachCoefficientGiveTheClosedFormOnEveryRoute) {
+  const ScalarCase cases[] = {
+      {"a = 1e155", 1e155L, 1, 1, 1, 1},   {"a = -1e155", -1e155L, 1, 1, 1, 1},
+      {"b = 1e150", 1, 1e150L, 1, 1, 1},   {"b = 1e-150", 1, 1e-150L, 1, 1, 1},
+      {"q = 1e150", 1, 1, 1e150L, 1, 1},   {"q = 1e-150", 1, 1, 1e-150L, 1, 1},
+      {"r = 1e150", 1, 1, 1, 1e150L, 1},   {"r = 1e-300", 1, 1, 1, 1e-300L, 1},
+      {"e = 1e150", 1, 1, 1, 1, 1e150L},   {"e = 1e-150", 1, 1, 1, 1, 1e-150L}};
+  for (const ScalarCase& k : cases) {
+    const bool descriptor = k.e != 1.0L;
+    const MatrixXd E = descriptor ? Scalar(k.e) : MatrixXd();
+    for (auto method : {RiccatiMethod::kAuto, RiccatiMethod::kHamiltonianSchur,
+                        RiccatiMethod::kExtendedPencil}) {
+      if (descriptor && method == RiccatiMethod::kHamiltonianSchur) continue;
+      SCOPED_TRACE(std::string(k.name) + " via " + ToString(method));
+      RiccatiOptions o;
+      o.method = method;
+      const RiccatiResult r =
+          SolveCare(Scalar(k.a), Scalar(k.b), Scalar(k.q), Scalar(k.r), MatrixXd(), E, o);
+      ExpectScalarClosedForm(r, testing::ScalarCare(k.a, k.b, k.q, k.r, k.e),
+                             static_cast<double>(std::abs(k.a / k.e)));
+    }
+  }
+}
+
+TEST(DareProperty, ExtremeScalesOfEachCoefficientGiveTheClosedFormOnEveryRoute) {
+  const ScalarCase cases[] = {
+      {"a = 1e100", 1e100L, 1, 1, 1, 1},   {"a = 1e-150", 1e-150L, 1, 1, 1, 1},
+      {"b = 1e150", 2, 1e150L, 1, 1, 1},   {"b = 1e-150", 2, 1e-150L, 1, 1, 1},
+      {"q = 1e150", 2, 1, 1e150L, 1, 1},   {"q = 1e-150", 2, 1, 1e-150L, 1, 1},
+      {"r = 1e150", 2, 1, 1, 1e150L, 1},   {"r = 1e-300", 2, 1, 1, 1e-300L, 1},
+      {"e = 1e100", 2, 1, 1, 1, 1e100L},   {"e = 1e-150", 2, 1, 1, 1, 1e-150L}};
+  for (const ScalarCase& k : cases) {
+    const bool descriptor = k.e != 1.0L;
+    const MatrixXd E = descriptor ? Scalar(k.e) : MatrixXd();
+    for (auto method : {RiccatiMethod::kAuto, RiccatiMethod::kCayleySchur,
+                        RiccatiMethod::kExtendedPencil}) {
+      if (descriptor && method == RiccatiMethod::kCayleySchur) continue;
+      SCOPED_TRACE(std::string(k.name) + " via " + ToString(method));
+      RiccatiOptions o;
+      o.method = method;
+      const RiccatiResult r =
+          SolveDare(Scalar(k.a), Scalar(k.b), Scalar(k.q), Scalar(k.r), MatrixXd(), E, o);
+      if (method == RiccatiMethod::kCayleySchur && !r.solved()) {
+        // An explicit Cayley transform may be too ill conditioned at these scales (kAuto
+        // uses it from 55 states only): it must then refuse without a certified label.
+        EXPECT_TRUE(r.status == RiccatiStatus::kNumericalFailure ||
+                    r.status == RiccatiStatus::kNotFoundToAccuracy)
+            << ToString(r.status) << ": " << r.message;
+        continue;
+      }
+      ExpectScalarClosedForm(r, testing::ScalarDare(k.a, k.b, k.q, k.r, k.e),
+                             static_cast<double>(std::abs(k.a / k.e)));
     }
   }
 }

@@ -2,6 +2,8 @@
 // Independent references for the Riccati tests: dense Kronecker solves of the Lyapunov and
 // Stein equations (a different algorithm from the Schur-based solvers under test), and the
 // eigenvalues of A - BK.
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -68,6 +70,33 @@ inline void ExpectInverseNormEstimateWithinAFactorOfThree(const RiccatiResult& r
   const double exact = ClosedLoopInverseOneNorm(Ac, discrete);
   EXPECT_LE(estimate, exact * (1.0 + 1e-10));
   EXPECT_GE(estimate, exact / 3.0);
+}
+
+// Closed forms of the scalar equations, evaluated in long double (whose exponent range, to
+// 1e4932, holds every intermediate of the extreme-scale tests: a^2 = 1e310 for a = 1e155).
+// CARE 2aex - e^2 b^2 x^2 / r + q = 0 (e > 0): x = r (a + sqrt(a^2 + b^2 q / r)) / (e b^2),
+// closed-loop pencil eigenvalue -sqrt(a^2 + b^2 q / r) / e.
+// DARE a^2 x - e^2 x - a^2 b^2 x^2 / (r + b^2 x) + q = 0, that is e^2 b^2 x^2 - p x - q r = 0
+// with p = (a^2 - e^2) r + q b^2: the positive root (the stabilising one for q, r > 0), taken
+// without cancellation, and the eigenvalue a r / (e (r + b^2 x)).
+struct ScalarClosedForm {
+  long double x, pole;
+};
+
+inline ScalarClosedForm ScalarCare(long double a, long double b, long double q, long double r,
+                                   long double e = 1.0L) {
+  const long double root = std::sqrt(a * a + b * b * q / r);
+  // For a < 0 the same root as q / (e (root - a)), without the cancellation in a + root.
+  const long double x = a >= 0.0L ? r * (a + root) / (e * b * b) : q / (e * (root - a));
+  return {x, -root / e};
+}
+
+inline ScalarClosedForm ScalarDare(long double a, long double b, long double q, long double r,
+                                   long double e = 1.0L) {
+  const long double p = (a * a - e * e) * r + q * b * b;
+  const long double d = std::sqrt(p * p + 4.0L * e * e * b * b * q * r);
+  const long double x = p >= 0.0L ? (p + d) / (2.0L * e * e * b * b) : 2.0L * q * r / (d - p);
+  return {x, a * r / (e * (r + b * b * x))};
 }
 
 inline double MaxRealPart(const Eigen::MatrixXd& M) {

@@ -48,7 +48,8 @@ bool IsRefusal(RiccatiStatus s) {
   return s == RiccatiStatus::kEigenvaluesOnBoundary || s == RiccatiStatus::kNotStabilisable ||
          s == RiccatiStatus::kNotDetectable || s == RiccatiStatus::kNoStabilisingSolution ||
          s == RiccatiStatus::kSingularR || s == RiccatiStatus::kIndefiniteR ||
-         s == RiccatiStatus::kNumericalFailure || s == RiccatiStatus::kResidualTooLarge;
+         s == RiccatiStatus::kNumericalFailure || s == RiccatiStatus::kResidualTooLarge ||
+         s == RiccatiStatus::kNotFoundToAccuracy;
 }
 
 }  // namespace

@@ -60,9 +60,13 @@ struct RiccatiOptions {
   // Acceptance gate on the normalized residual ||Res||_F / (sum of the terms' ||.||_F).
   double residual_tolerance = 1e-10;
   // A pencil eigenvalue closer to the stability boundary than this many first-order
-  // perturbation radii (eps ||H|| / s_i, s_i its reciprocal condition number) is on it.
+  // perturbation radii (eps ||H|| / s_i, s_i its reciprocal condition number) is on it, if
+  // that radius is below the spectrum's scale; a larger one certifies nothing
+  // (kNotFoundToAccuracy). The diagnosis's PBH tests use boundary_factor n eps ||[A E]||_F.
   double boundary_factor = 10.0;
-  // Reciprocal condition below which R (CARE), E, or the subspace basis U1 is singular.
+  // Reciprocal condition below which R (CARE) or E is singular. A subspace basis U1 below it is
+  // ill conditioned: its X is kept only if its own closed loop is stable, then refined and
+  // verified like any other, and kAuto does not repeat the subspace step on the pencil.
   double singular_rcond = 1e-14;
   // kAuto uses the extended pencil when rcond(R) is below this.
   double pencil_rcond_threshold = 1e-8;

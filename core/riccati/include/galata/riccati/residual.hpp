@@ -3,7 +3,10 @@
 // acceptance measure: ||Res||_F divided by the sum of the Frobenius norms of the terms.
 //   CARE: A'XE + E'XA - (E'XB + S) R^-1 (B'XE + S') + Q
 //   DARE: A'XA - E'XE - (A'XB + S) (R + B'XB)^-1 (B'XA + S') + Q
-// S may be empty (zero) and E may be empty (identity).
+// S may be empty (zero) and E may be empty (identity). Where the terms would overflow or
+// underflow (A = 1e155 makes A'X about 1e310), the equation is evaluated in exactly
+// (power-of-two) rescaled units: `normalized` is still the caller's, while residual,
+// residual_norm and terms_norm, in the caller's units, are infinite where not representable.
 #include <limits>
 
 #include <Eigen/Core>
