@@ -1,5 +1,7 @@
 # Riccati benchmarks: CARE/DARE solve times at n = 20..100 against the SB02OD figures in the
-# source file's header.
+# source file's header, and issue 17's 150/300-state CAREs beside their 2n-order Schur step
+# (DGEES through LAPACKE, hence the direct link).
 add_executable(galata_riccati_benchmarks riccati_benchmarks.cpp)
 target_link_libraries(galata_riccati_benchmarks PRIVATE
-  galata::riccati galata::riccati_collections benchmark::benchmark galata::options)
+  galata::riccati galata::riccati_collections benchmark::benchmark PkgConfig::LAPACKE
+  galata::options)

@@ -5,6 +5,13 @@
 //   BM_CarexSprings/<l>       CAREX 4.3 (coupled springs, dashpots and masses, n = 2l) at n = 20, 100
 //   BM_DareRandom/<n>/<v>     a dense DARE: A with spectral radius 1.2, m = n / 10, Q = I, R = I
 //   BM_DarexShift/<n>         DAREX 4.1 (shift structure) at n = 100
+//   BM_WeaklyControllableCare/<n>/<w>  issue 17's large CAREs (MakeWeaklyControllableCare,
+//                             m = 5): w = 0 the default epsilon = 3e-6 (||X|| about 1e13; n = 150
+//                             solved, n = 300 refused at the double floor), w = 1 epsilon = 3e-7
+//                             (||X|| about 1e15: a candidate that does not stabilise, refused
+//                             without refinement); the label carries the status
+//   BM_HamiltonianSchur/<n>   for comparison, the 2n-order Schur step alone: DGEES (Schur
+//                             vectors, no ordering) on the Hamiltonian of the same matrices
 // From 20 to 200 states the automatic route of both equations is the structure-preserving doubling
 // (label "structure-preserving doubling"), with the direct routes as fallback.
 // Counters: normalized_residual (the answer's evidence), refinement_steps, condition_estimate
@@ -14,6 +21,9 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <vector>
+
+#include <lapacke.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -22,6 +32,7 @@
 #include "galata/riccati/options.hpp"
 #include "galata/riccati_collections/carex.hpp"
 #include "galata/riccati_collections/darex.hpp"
+#include "galata/riccati_collections/weakly_controllable.hpp"
 
 namespace galata::riccati {
 namespace {
@@ -91,6 +102,49 @@ void BM_DarexShift(benchmark::State& state) {
   Report(state, r);
 }
 BENCHMARK(BM_DarexShift)->Arg(100)->Unit(benchmark::kMillisecond);
+
+WeaklyControllableCare LargeCare(benchmark::State& state) {
+  WeaklyControllableOptions o;
+  o.states = static_cast<int>(state.range(0));
+  if (state.range(1) == 1) o.weak_gain = 3e-7;
+  return MakeWeaklyControllableCare(o);
+}
+
+void BM_WeaklyControllableCare(benchmark::State& state) {
+  const WeaklyControllableCare g = LargeCare(state);
+  RiccatiResult r;
+  for (auto _ : state) {
+    r = SolveCare(g.A, g.B, g.Q, g.R);
+    benchmark::DoNotOptimize(r);
+  }
+  // A refusal is this benchmark's expected outcome at n = 300: report it, do not skip.
+  state.counters["normalized_residual"] = r.normalized_residual;
+  state.counters["refinement_steps"] = r.refinement_iterations;
+  state.counters["condition_estimate"] = r.condition_estimate;
+  state.counters["solved"] = r.solved() ? 1.0 : 0.0;
+  state.SetLabel(std::string(ToString(r.status)) + "; " + r.method);
+}
+BENCHMARK(BM_WeaklyControllableCare)
+    ->Args({150, 0})->Args({300, 0})->Args({150, 1})->Args({300, 1})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_HamiltonianSchur(benchmark::State& state) {
+  const WeaklyControllableCare g = LargeCare(state);
+  const Eigen::Index n = g.A.rows();
+  Eigen::MatrixXd H(2 * n, 2 * n);
+  H << g.A, -(g.B * g.B.transpose()), -g.Q, -g.A.transpose();  // R = I
+  const lapack_int N = static_cast<lapack_int>(2 * n);
+  std::vector<double> wr(2 * n), wi(2 * n), vs(4 * n * n);
+  lapack_int sdim = 0, info = 0;
+  for (auto _ : state) {
+    Eigen::MatrixXd T = H;
+    info = LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, N, T.data(), N, &sdim, wr.data(),
+                         wi.data(), vs.data(), N);
+    benchmark::DoNotOptimize(T.data());
+  }
+  if (info != 0) state.SkipWithError("DGEES failed");
+}
+BENCHMARK(BM_HamiltonianSchur)->Args({150, 0})->Args({300, 0})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace galata::riccati
