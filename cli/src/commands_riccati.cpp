@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "capabilities.hpp"
+#include "galata/core/errors.hpp"
 #include "galata/models/model_file.hpp"
 #include "galata/riccati/care.hpp"
 #include "galata/riccati/dare.hpp"
@@ -89,7 +90,7 @@ Command AttachRiccati(CLI::App& parent) {
               if (r.solution) PrintMatrix(out, "X", *r.solution);
             }
             if (!r.solved())
-              return ComputationFailed("no stabilising solution accepted: " + std::string(riccati::ToString(r.status)) + ": " +
+              return ComputationFailed("riccati: no solution accepted (" + std::string(riccati::ToString(r.status)) + "): " +
                                        r.message);
             return kExitSuccess;
           }};
@@ -103,7 +104,9 @@ Command AttachLqr(CLI::App& parent) {
   AddFormatOption(app, *format, {"table", "json"}, "table");
   return {app, [path, format](std::ostream& out) {
             const RiccatiProblemFile p = LoadRiccatiProblemFile(*path);
-            if (p.E.size()) throw UsageError(*path + ": E: the LQR command takes no descriptor matrix");
+            if (p.E.size())
+              throw InputError(*path, p.e_line, "E",
+                               "the LQR command takes no descriptor matrix; solve the descriptor equation with galata riccati");
             const riccati::LqrResult r = p.discrete ? riccati::DLqr(p.A, p.B, p.Q, p.R, p.S) : riccati::Lqr(p.A, p.B, p.Q, p.R, p.S);
             if (ParseFormat(*format) == Format::kJson) {
               nlohmann::json j = Evidence(r.riccati);
@@ -121,8 +124,8 @@ Command AttachLqr(CLI::App& parent) {
                     << " " << Num(std::abs(r.closed_loop_poles(i).imag()), 10) << "j\n";
             }
             if (!r.solved())
-              return ComputationFailed("no stabilising solution accepted: " + std::string(riccati::ToString(r.riccati.status)) +
-                                       ": " + r.riccati.message);
+              return ComputationFailed("lqr: no solution accepted (" + std::string(riccati::ToString(r.riccati.status)) +
+                                       "): " + r.riccati.message);
             return kExitSuccess;
           }};
 }

@@ -163,6 +163,11 @@ TEST(CliFailures, ModesNeverOverwritesItsModelAndRefusesOptionsItWouldIgnore) {
   ExpectUsageError(Galata() + " modes --model " + model + " --write-system /nonexistent-dir/x.yaml", "--write-system");
 }
 
+TEST(CliFailures, LqrRefusesADescriptorAtItsLine) {
+  const std::string p = WriteInput("lqr-e.yaml", "type: continuous\nA: [[1]]\nB: [[1]]\nQ: [[1]]\nR: [[1]]\nE: [[2]]\n");
+  ExpectUsageError(Galata() + " lqr --problem " + p, p + ":6: E:");
+}
+
 TEST(CliFailures, TrimFailuresPrintTheirTolerancesWithSignificantDigits) {
   // A tolerance no solver can meet: the message must show 1e-300, not 0.000000.
   const Output o = RunCommand(GalataTrim() + " --model " + Model() + " --solver newton --tolerance 1e-300");

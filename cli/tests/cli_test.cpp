@@ -622,7 +622,7 @@ TEST(Cli, RiccatiWithoutAStabilisingSolutionExitsOneNamesTheStatusAndPrintsNoX) 
   o = RunCommand(Galata() + " riccati --problem " + problem);
   EXPECT_EQ(o.code, 1) << o.err;
   EXPECT_NE(o.out.find("not stabilisable"), std::string::npos) << o.out;
-  EXPECT_EQ(o.out.find("X ="), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("\nX =\n"), std::string::npos) << o.out;
   o = RunCommand(Galata() + " lqr --problem " + problem + " --format json");
   EXPECT_EQ(o.code, 1) << o.err;
   EXPECT_NE(o.err.find("not stabilisable"), std::string::npos) << o.err;

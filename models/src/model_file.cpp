@@ -290,7 +290,11 @@ RiccatiProblemFile ReadRiccatiProblem(const YAML::Node& root_node, const std::st
   p.Q = root.Matrix("Q", n, n);
   p.R = root.Matrix("R", m, m);
   if (root.Has("S")) p.S = root.Matrix("S", n, m);
-  if (root.Has("E")) p.E = root.Matrix("E", n, n);
+  if (root.Has("E")) {
+    p.E = root.Matrix("E", n, n);
+    for (const auto& kv : root_node)
+      if (kv.first.Scalar() == "E") p.e_line = yaml::LineOf(kv.first);
+  }
   if (root.Has("description")) p.description = root.String("description");
   root.Finish();
   auto symmetric = [&](const Eigen::MatrixXd& x, const char* key) {

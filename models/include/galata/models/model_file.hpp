@@ -26,6 +26,7 @@ struct RiccatiProblemFile {
   bool discrete = false;
   Eigen::MatrixXd A, B, Q, R, S, E;  // S, E empty when absent
   std::string description;
+  int e_line = 0;  // the line of the key E, for a caller that refuses a descriptor (0: absent)
 };
 RiccatiProblemFile LoadRiccatiProblemFile(const std::string& path);
 RiccatiProblemFile LoadRiccatiProblemText(const std::string& text, const std::string& display_name);
