@@ -27,6 +27,7 @@ add_library(galata_validation
   src/cases_robustness.cpp
   src/cases_riccati.cpp
   src/cases_edges.cpp
+  src/loops.cpp
   src/riccati_by_optimisation.cpp
   src/cases_roadmap.cpp
 )

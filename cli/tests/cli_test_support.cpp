@@ -29,10 +29,11 @@ Output RunCommand(const std::string& command) {
   FILE* pipe = popen((command + " 2>" + err_path).c_str(), "r");
   if (!pipe) return o;
   std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) o.out += buf.data();
+  std::size_t got = 0;  // fread, not fgets: output with a NUL byte is kept whole
+  while ((got = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.out.append(buf.data(), got);
   const int status = pclose(pipe);
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
+  std::ifstream e(err_path, std::ios::binary);
   o.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
   return o;
 }

@@ -1,6 +1,7 @@
 // Determinism across builds (tier 2, ADR 0002): the same inputs through two LAPACK/BLAS
 // providers, and through a GCC and a Clang build, agree within stated bounds. Tier 1 (the same
 // binary gives the same bits) is CliDeterminism.TwoProcessesPrintIdenticalBytes.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -50,11 +51,19 @@ std::vector<std::string> ProbeCommands(const std::string& galata, const std::str
           g + "lqr --problem " + dare + " --format json"};
 }
 
-// Runs every probe command under both set-ups and checks the bounds; prints the figures.
-void ExpectAgreement(const std::string& what, const std::string& prefix_a, const std::string& galata_b,
-                     const std::string& galata_trim_b, const std::string& prefix_b) {
-  const std::vector<std::string> a = ProbeCommands(Galata(), GalataTrim());
-  const std::vector<std::string> b = ProbeCommands(galata_b, galata_trim_b);
+// The example programs of a build (examples/), each run on the NT-33A model.
+std::vector<std::string> ExampleCommands(const std::string& examples_dir) {
+  std::vector<std::string> out;
+  for (const char* name : {"nt33a_trim_and_linearise", "nt33a_bank_loop_margins", "nt33a_lateral_mimo"})
+    out.push_back(examples_dir + "/" + name + " " + Model());
+  return out;
+}
+
+// Runs each pair of commands (a[i] under prefix_a, b[i] under prefix_b) and checks the bounds;
+// prints the figures.
+void ExpectAgreement(const std::string& what, const std::vector<std::string>& a, const std::string& prefix_a,
+                     const std::vector<std::string>& b, const std::string& prefix_b) {
+  ASSERT_EQ(a.size(), b.size());
   double worst_relative = 0.0, worst_small = 0.0;
   int figures = 0, differing = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -70,6 +79,7 @@ void ExpectAgreement(const std::string& what, const std::string& prefix_a, const
     figures += c.figures;
     differing += c.differing;
   }
+  EXPECT_GT(figures, 0) << what << ": nothing was compared";
   std::cout << "tier 2, " << what << ": " << figures << " figures, " << differing << " differ; worst relative "
             << worst_relative << " (bound " << kResultBound << "), worst rounding-level absolute " << worst_small
             << " (bound " << kRoundingBound << ")\n";
@@ -89,17 +99,25 @@ TEST(DeterminismTier2, TheReferenceLapackAgreesWithTheDefaultProviderWithinTheBo
   const Output v = RunCommand(preload + Galata() + " --version");
   ASSERT_NE(v.out.find("LAPACK: " + dir + "lapack/"), std::string::npos) << v.out;
   ASSERT_NE(v.out.find("BLAS: " + dir + "blas/"), std::string::npos) << v.out;
-  ExpectAgreement("default vs reference LAPACK", "", Galata(), GalataTrim(), preload);
+  ExpectAgreement("default vs reference LAPACK", ProbeCommands(Galata(), GalataTrim()), "",
+                  ProbeCommands(Galata(), GalataTrim()), preload);
 }
 
 TEST(DeterminismTier2, AnotherCompilersBuildAgreesWithThisOneWithinTheBounds) {
-  // CI sets GALATA_TIER2_OTHER_BUILD to the GCC release build's cli folder when it runs the
-  // Clang (sanitizer) build's tests.
+  // GALATA_TIER2_OTHER_BUILD is the build folder of the other compiler: CI sets it to the Clang
+  // (sanitizer) build when it runs this GCC build's test afterwards. Its example programs are
+  // compared always; its command-line tools too when it has them (the asan preset builds the
+  // examples only: ADR 0005).
   const char* other = std::getenv("GALATA_TIER2_OTHER_BUILD");
-  if (!other || !*other) GTEST_SKIP() << "GALATA_TIER2_OTHER_BUILD is not set (CI sets it for the Clang build)";
-  const std::string galata = std::string(other) + "/galata", trim = std::string(other) + "/galata-trim";
-  ASSERT_TRUE(std::filesystem::exists(galata)) << galata;
-  ExpectAgreement("this build vs " + std::string(other), "", galata, trim, "");
+  if (!other || !*other) GTEST_SKIP() << "GALATA_TIER2_OTHER_BUILD is not set (CI sets it to the Clang build)";
+  const std::string dir = other;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/examples/nt33a_lateral_mimo")) << dir << " has no example programs";
+  ExpectAgreement("examples, this build vs " + dir, ExampleCommands(GALATA_EXAMPLES_DIR), "",
+                  ExampleCommands(dir + "/examples"), "");
+  const std::string galata = dir + "/cli/galata", trim = dir + "/cli/galata-trim";
+  if (std::filesystem::exists(galata) && std::filesystem::exists(trim))
+    ExpectAgreement("commands, this build vs " + dir, ProbeCommands(Galata(), GalataTrim()), "",
+                    ProbeCommands(galata, trim), "");
 }
 
 }  // namespace

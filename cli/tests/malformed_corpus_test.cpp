@@ -1,49 +1,24 @@
 // The malformed-input corpus (tests/malformed/) on the command line: every file, given to the
 // commands that read its kind, exits 2 with nothing on stdout and a message naming the file,
 // the line and the key (house rule: bad input is an input error, never a partial answer).
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "cli_test_support.hpp"
 #include "corpus.hpp"
 #include "galata/testing/matrix_compare.hpp"
 
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string out, err;
-};
-
-std::filesystem::path WorkDir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("galata-cli-corpus-tests-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using galata::cli::testing::Output;
+using galata::cli::testing::WorkDir;
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 
-Output Run(const std::string& command) {
-  const std::string err_path = (WorkDir() / "stderr.txt").string();
-  Output o;
-  FILE* pipe = popen((command + " 2>" + err_path).c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf{};
-  std::size_t got = 0;
-  while ((got = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.out.append(buf.data(), got);
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path, std::ios::binary);
-  o.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-  return o;
-}
+Output Run(const std::string& command) { return galata::cli::testing::RunCommand(command); }
 
 const std::string& CorpusDir() {
   static const std::string dir = galata::testing::SourcePath("tests/malformed");

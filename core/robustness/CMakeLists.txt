@@ -29,20 +29,23 @@ target_link_libraries(galata_robustness
   PRIVATE PkgConfig::LAPACKE $<BUILD_INTERFACE:galata::options>)
 
 if(GALATA_BUILD_TESTS)
-  set(_robustness_test_support tests/test_systems.cpp)
+  # The shared test systems, compiled once (an Eigen eigen- and LU-solver instantiation that
+  # costs about a minute per copy under the sanitizers).
+  add_library(galata_robustness_test_systems STATIC tests/test_systems.cpp)
+  target_link_libraries(galata_robustness_test_systems PUBLIC galata::robustness)
   galata_add_test(NAME galata_robustness_unit_tests LABEL unit
     SOURCES tests/frequency_response_test.cpp tests/level_set_test.cpp tests/margins_test.cpp
             tests/disk_margin_test.cpp tests/hinf_norm_test.cpp tests/sensitivity_test.cpp
-            tests/singular_values_test.cpp tests/extreme_loops_test.cpp ${_robustness_test_support}
-    LIBS galata::robustness)
+            tests/singular_values_test.cpp tests/extreme_loops_test.cpp
+    LIBS galata_robustness_test_systems)
   galata_add_test(NAME galata_robustness_property_tests LABEL property
-    SOURCES tests/robustness_property_test.cpp ${_robustness_test_support}
-    LIBS galata::robustness)
+    SOURCES tests/robustness_property_test.cpp
+    LIBS galata_robustness_test_systems)
   galata_add_test(NAME galata_robustness_validation_tests LABEL validation
     SOURCES tests/seiler2020_validation_test.cpp tests/skogestad2005_validation_test.cpp
-            tests/reference_table.cpp ${_robustness_test_support}
-    LIBS galata::robustness)
+            tests/reference_table.cpp
+    LIBS galata_robustness_test_systems)
   galata_add_test(NAME galata_robustness_determinism_tests LABEL determinism
-    SOURCES tests/determinism_test.cpp ${_robustness_test_support}
-    LIBS galata::robustness)
+    SOURCES tests/determinism_test.cpp
+    LIBS galata_robustness_test_systems)
 endif()

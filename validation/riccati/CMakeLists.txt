@@ -21,6 +21,7 @@ add_library(galata_riccati_collections
   src/example_support.cpp
   src/data_file.cpp
   src/carex.cpp
+  src/carex_group4.cpp
   src/darex.cpp
   src/benchmark_report.cpp
   src/validation_plan.cpp

@@ -8,6 +8,7 @@
 
 #include "areas.hpp"
 #include "format.hpp"
+#include "loops.hpp"
 #include "galata/robustness/hinf_norm.hpp"
 #include "galata/robustness/margins.hpp"
 #include "galata/robustness/stability.hpp"
@@ -18,16 +19,6 @@ namespace {
 
 namespace rb = galata::robustness;
 using Complex = std::complex<double>;
-
-StateSpace Scalar(double a, double b, double c, double d, double ts = 0.0) {
-  StateSpace s;
-  s.A = Eigen::MatrixXd::Constant(1, 1, a);
-  s.B = Eigen::MatrixXd::Constant(1, 1, b);
-  s.C = Eigen::MatrixXd::Constant(1, 1, c);
-  s.D = Eigen::MatrixXd::Constant(1, 1, d);
-  s.sample_time_s = ts;
-  return s;
-}
 
 // The root of 1 + L(s) e^{-s tau} with L = (2s + 3)/(s + 1) reached by Newton from s0.
 Complex DelayedRoot(double tau, Complex s0) {
@@ -53,8 +44,6 @@ StateSpace IntegratorChain() {
   s.D = Eigen::MatrixXd::Zero(1, 1);
   return s;
 }
-
-double Rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 }  // namespace
 
@@ -166,11 +155,12 @@ std::vector<Case> EdgeCases() {
       "House rule 7; ADR 0002 (docs/adr/0002-determinism.md)", Status::kValidated,
       "Every command's output (trims by the three solvers, linearisation, modes, atmosphere, frequency response, "
       "margins, disk margins, H-infinity norm, singular values, sensitivity, Riccati, LQR) is compared figure by figure "
-      "between ATLAS and Debian's reference LAPACK and BLAS, and between the GCC release build and the Clang "
-      "sanitizer build (in CI). The text must be identical; a result may differ by 1e-12 relative, a rounding-level "
-      "figure (below 1e-10) by 1e-14 absolute. Measured on 2026-12-17: between the providers 9 of 2358 figures "
-      "differ, the worst by 1.2e-15 relative. Within one build the output stays bit-identical "
-      "(determinism.tier1).",
+      "between ATLAS and Debian's reference LAPACK and BLAS; the example programs (and the commands, where the other "
+      "build has them) between the GCC release build and the Clang sanitizer build (in CI, ADR 0005). The text must "
+      "be identical; a result may differ by 1e-12 relative, a rounding-level figure (below 1e-10) by 1e-14 absolute. "
+      "Measured on 2026-12-17: between the providers 9 of 2358 figures differ, the worst by 1.2e-15 relative; "
+      "between GCC and Clang none of the 2358 figures of the commands differs, nor any of the 76 of the examples. "
+      "Within one build the output stays bit-identical (determinism.tier1).",
       {"DeterminismTier2.TheReferenceLapackAgreesWithTheDefaultProviderWithinTheBounds",
        "DeterminismTier2.AnotherCompilersBuildAgreesWithThisOneWithinTheBounds"},
       {}});

@@ -11,6 +11,7 @@
 
 #include "areas.hpp"
 #include "format.hpp"
+#include "loops.hpp"
 #include "galata/robustness/disk_margin.hpp"
 #include "galata/robustness/frequency_evaluator.hpp"
 #include "galata/robustness/frequency_response.hpp"
@@ -35,29 +36,6 @@ constexpr const char* kSeiler =
     "Magazine 40(5):78-95, 2020 (arXiv:2003.04771)";
 constexpr const char* kSkogestad =
     "S. Skogestad and I. Postlethwaite, Multivariable Feedback Control, 2nd ed., Wiley 2005";
-
-// Controllable companion form of num/den (coefficients highest power first, den monic).
-StateSpace Companion(std::vector<double> num, const std::vector<double>& den) {
-  const int n = static_cast<int>(den.size()) - 1;
-  num.insert(num.begin(), static_cast<std::size_t>(n + 1) - num.size(), 0.0);
-  StateSpace s;
-  s.A = Eigen::MatrixXd::Zero(n, n);
-  s.B = Eigen::MatrixXd::Zero(n, 1);
-  s.C = Eigen::MatrixXd::Zero(1, n);
-  s.D = Eigen::MatrixXd::Constant(1, 1, num[0]);
-  for (int i = 0; i + 1 < n; ++i) s.A(i, i + 1) = 1.0;
-  for (int j = 0; j < n; ++j) {
-    const auto k = static_cast<std::size_t>(n - j);
-    s.A(n - 1, j) = -den[k];
-    s.C(0, j) = num[k] - num[0] * den[k];
-  }
-  if (n > 0) s.B(n - 1, 0) = 1.0;
-  return s;
-}
-
-StateSpace TutorialLoop() { return Companion({25.0}, {1.0, 10.0, 10.0, 10.0}); }
-
-double Rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 // Agreement with a printed value, in units of its last printed place.
 std::string LastPlace(double computed, const std::string& printed) {
@@ -596,10 +574,9 @@ std::vector<Case> RobustnessCases() {
     c.title = "Robustness analyses are bit-identical from run to run";
     c.reference = "House rule 7 (same binary and input, same bits)";
     c.status = Status::kValidated;
-    c.summary =
-        "Margins, disk margins, sensitivity peaks, H-infinity norms and a frequency response are "
-        "fingerprinted and compared byte for byte across repeated runs and after analyses of other "
-        "systems (which reuse the evaluators' scratch space). No threads are used.";
+    c.summary = "Margins, disk margins, sensitivity peaks, H-infinity norms and a frequency response are fingerprinted "
+                "and compared byte for byte across repeated runs and after analyses of other systems (which reuse the "
+                "evaluators' scratch space). No threads are used.";
     c.tests = {"RobustnessDeterminism.RepeatedAnalysesAreBitIdentical",
                "RobustnessDeterminism.ResultsDoNotDependOnWhatRanBefore"};
     c.measure = [] {

@@ -32,6 +32,14 @@ struct Closed {
   Eigen::MatrixXd a, be, ec, e;  // A - B E C, B E, E C, E
 };
 
+// lu.solve(rhs) for a right-hand side with no columns (a loop without states) is empty; Eigen's
+// triangular solve would take the address of its first coefficient.
+template <typename Lu>
+Eigen::MatrixXd SolveEach(const Lu& lu, const Eigen::MatrixXd& rhs) {
+  if (rhs.cols() == 0) return Eigen::MatrixXd(rhs.rows(), 0);
+  return lu.solve(rhs);
+}
+
 Closed Close(const StateSpace& loop, const char* caller) {
   RequireSquare(loop, caller);
   const Eigen::Index p = loop.num_outputs();
@@ -42,10 +50,10 @@ Closed Close(const StateSpace& loop, const char* caller) {
                                 ": I + D is singular, the feedback loop is not well posed");
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(m);
   Closed c;
-  c.ec = lu.solve(loop.C);
+  c.ec = SolveEach(lu, loop.C);
   c.e = lu.solve(id);
   // B E = (E^T B^T)^T, with E^T = (I + D)^-T.
-  c.be = m.transpose().partialPivLu().solve(loop.B.transpose()).transpose();
+  c.be = SolveEach(m.transpose().partialPivLu(), loop.B.transpose()).transpose();
   c.a = loop.A - loop.B * c.ec;
   return c;
 }
@@ -150,9 +158,14 @@ StateSpace BreakLoop(const StateSpace& loop, int channel) {
   const int r = p - 1;
   Eigen::MatrixXd br(loop.num_states(), r), cr(r, loop.num_states()), drr(r, r), dri(r, 1),
       dir(1, r);
+  // Eigen's column and row blocks of an empty matrix offset a null pointer: a loop without
+  // states (a static gain) skips them.
+  const bool has_states = loop.num_states() > 0;
   for (int k = 0; k < r; ++k) {
-    br.col(k) = loop.B.col(rest[static_cast<std::size_t>(k)]);
-    cr.row(k) = loop.C.row(rest[static_cast<std::size_t>(k)]);
+    if (has_states) {
+      br.col(k) = loop.B.col(rest[static_cast<std::size_t>(k)]);
+      cr.row(k) = loop.C.row(rest[static_cast<std::size_t>(k)]);
+    }
     dri(k, 0) = loop.D(rest[static_cast<std::size_t>(k)], channel);
     dir(0, k) = loop.D(channel, rest[static_cast<std::size_t>(k)]);
     for (int j = 0; j < r; ++j)
@@ -164,11 +177,17 @@ StateSpace BreakLoop(const StateSpace& loop, int channel) {
                                 std::to_string(channel) + " is not well posed (I + D_rr singular)");
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(m);
   // y_r = E (C_r x + D_ri u_i), u_r = -y_r.
-  const Eigen::MatrixXd ecr = lu.solve(cr), edri = lu.solve(dri);
+  const Eigen::MatrixXd ecr = SolveEach(lu, cr), edri = lu.solve(dri);
   StateSpace s;
-  s.A = loop.A - br * ecr;
-  s.B = loop.B.col(channel) - br * edri;
-  s.C = loop.C.row(channel) - dir * ecr;
+  if (has_states) {
+    s.A = loop.A - br * ecr;
+    s.B = loop.B.col(channel) - br * edri;
+    s.C = loop.C.row(channel) - dir * ecr;
+  } else {
+    s.A.resize(0, 0);
+    s.B.resize(0, 1);
+    s.C.resize(1, 0);
+  }
   s.D = Eigen::MatrixXd::Constant(1, 1, loop.D(channel, channel)) - dir * edri;
   s.sample_time_s = loop.sample_time_s;
   s.states = loop.states;

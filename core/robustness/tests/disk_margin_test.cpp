@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -26,7 +25,7 @@ Eigen::VectorXcd PolesWithGain(const StateSpace& loop, Complex f) {
   const Complex k = f / (1.0 + f * loop.D(0, 0));
   const Eigen::MatrixXcd a =
       loop.A.cast<Complex>() - k * loop.B.cast<Complex>() * loop.C.cast<Complex>();
-  return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a, false).eigenvalues();
+  return testing::Eigenvalues(a);
 }
 
 // |delta| needed to reach the complex gain f, from f = (1 + a delta)/(1 - b delta).

@@ -120,6 +120,24 @@ TEST(LoopsThatDoNotRollOff, AUnitLoopHasPhaseMarginOneEightyAndDelayMarginZero) 
   }
 }
 
+TEST(LoopsThatDoNotRollOff, AStaticTwoChannelLoopBreaksAtAChannelWithoutStates) {
+  // Caught by UBSan: closing a loop without states solved for an empty right-hand side. With
+  // the other channel closed, channel 0 sees d00 - d01 d10 / (1 + d11).
+  StateSpace loop;
+  loop.A.resize(0, 0);
+  loop.B.resize(0, 2);
+  loop.C.resize(2, 0);
+  loop.D.resize(2, 2);
+  loop.D << 0.5, 0.2, 0.1, 0.3;
+  const StateSpace broken = BreakLoop(loop, 0);
+  ASSERT_EQ(broken.A.rows(), 0);
+  EXPECT_NEAR(broken.D(0, 0), 0.5 - 0.2 * 0.1 / 1.3, 1e-16);
+  const ClosedLoopStability closed = CheckClosedLoopStability(loop);
+  EXPECT_TRUE(closed.well_posed);
+  EXPECT_TRUE(closed.stable);  // no poles: nothing can be unstable
+  EXPECT_EQ(closed.poles.size(), 0);
+}
+
 TEST(LoopsThatDoNotRollOff, AnAllPassLoopHasPhaseMarginZeroWhereItReachesMinusOne) {
   // L = (s^2 - s + 1)/(s^2 + s + 1): |L| = 1 everywhere, L(j1) = -1 (closed-loop poles +-j).
   const MarginReport r = StabilityMargins(FromTransferFunction({1.0, -1.0, 1.0}, {1.0, 1.0, 1.0}));

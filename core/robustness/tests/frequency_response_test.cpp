@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -149,7 +147,7 @@ TEST(FrequencyEvaluator, DerivativeMatchesACentralDifference) {
     StateSpace gd = g;
     gd.sample_time_s = ts;
     if (ts > 0.0) {  // a stable discrete system: spectral radius 0.5
-      const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(g.A, false).eigenvalues();
+      const Eigen::VectorXcd e = testing::Eigenvalues(g.A);
       gd.A = 0.5 * g.A / e.cwiseAbs().maxCoeff();
     }
     const FrequencyEvaluator e(gd);
@@ -192,9 +190,9 @@ TEST(FrequencyResponse, HessenbergSolveAgreesWithAGeneralLuOnTheUnreducedMatrix)
   for (std::size_t i = 0; i < w.size(); ++i) {
     const Complex s(0.0, w[i]);
     const Eigen::MatrixXcd m = s * Eigen::MatrixXcd::Identity(6, 6) - g.A.cast<Complex>();
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues();
+    const Eigen::VectorXd sv = testing::SingularValues(m);
     const double kappa = sv(0) / sv(sv.size() - 1);
-    const Eigen::VectorXcd x = m.partialPivLu().solve(g.B.cast<Complex>());
+    const Eigen::VectorXcd x = testing::LuSolve(m, g.B.cast<Complex>());
     const Complex reference = (g.C.cast<Complex>() * x)(0, 0);
     // Scale by |C| |x|: cancellation in C x is not the solver's error.
     const double scale = g.C.norm() * x.norm();

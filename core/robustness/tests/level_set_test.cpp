@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <stdexcept>
 
@@ -41,13 +40,13 @@ TEST(LevelSet, EverySisoCrossingLiesOnTheLevel) {
 TEST(LevelSet, EveryMimoCrossingHasASingularValueOnTheLevel) {
   const StateSpace g = testing::RandomStable(8, 4, 2, 3);
   const FrequencyEvaluator e(g);
-  const Eigen::VectorXd s0 = Eigen::JacobiSVD<Eigen::MatrixXcd>(e.Evaluate(0.0)).singularValues();
+  const Eigen::VectorXd s0 = testing::SingularValues(e.Evaluate(0.0));
   const double gamma = 0.5 * s0(0);
   const Crossings c = SingularValueCrossings(e, gamma);
   ASSERT_FALSE(c.frequency_rad_s.empty());
   EXPECT_NE(c.method.find("hamiltonian"), std::string::npos);
   for (double w : c.frequency_rad_s) {
-    const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXcd>(e.Evaluate(w)).singularValues();
+    const Eigen::VectorXd s = testing::SingularValues(e.Evaluate(w));
     EXPECT_LE((s.array() - gamma).abs().minCoeff(), 1e-8 * gamma) << w;
   }
 }

@@ -4,7 +4,6 @@
 // the tolerance is half a unit in the source's last printed place, not a chosen number.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -104,7 +103,7 @@ TEST_F(DiskMarginSeiler2020, TheConstructedPerturbationActuallyDestabilisesTheLo
   auto poles = [&](Complex f) {
     const Eigen::MatrixXcd a =
         loop.A.cast<Complex>() - f * loop.B.cast<Complex>() * loop.C.cast<Complex>();
-    return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a, false).eigenvalues();
+    return testing::Eigenvalues(a);
   };
   // galata's f0 puts a closed-loop pole on the imaginary axis at omega_0 ...
   const Eigen::VectorXcd p = poles(d.f0);

@@ -131,4 +131,12 @@ inline std::vector<StateSpace> RandomSystems() {
 // G(jw) = C (jwI - A)^-1 B + D by a dense complex LU on the unreduced matrix.
 Eigen::MatrixXcd DirectResponse(const StateSpace& s, Complex point);
 
+// Eigen's dense decompositions, instantiated once here rather than in every test file: the
+// eigenvalues of a real or complex matrix, the singular values of a complex one (Jacobi), and
+// the solution of m x = rhs by partial-pivot LU.
+Eigen::VectorXcd Eigenvalues(const Eigen::MatrixXd& a);
+Eigen::VectorXcd Eigenvalues(const Eigen::MatrixXcd& a);
+Eigen::VectorXd SingularValues(const Eigen::MatrixXcd& m);
+Eigen::MatrixXcd LuSolve(const Eigen::MatrixXcd& m, const Eigen::MatrixXcd& rhs);
+
 }  // namespace galata::robustness::testing
