@@ -36,12 +36,13 @@ if(GALATA_BUILD_TESTS)
   include(cmake/GalataTesting.cmake)
 endif()
 
-# Dependencies point one way: core <- models <- problems <- solvers <- {cli, validation,
-# benchmarks, examples}. See DEVELOPERS.md.
+# Dependencies point one way: core <- models <- problems <- solvers <- analyses <- {cli,
+# validation, benchmarks, examples}. See DEVELOPERS.md.
 add_subdirectory(core)
 add_subdirectory(models)
 add_subdirectory(problems)
 add_subdirectory(solvers)
+add_subdirectory(analyses)
 add_subdirectory(validation)
 add_subdirectory(cli)
 if(GALATA_BUILD_BENCHMARKS)

@@ -3,7 +3,7 @@
 include(CMakePackageConfigHelpers)
 
 set(galata_install_targets galata_core galata_models galata_problems galata_solvers
-    galata_solver_newton galata_solver_ceres galata_solver_ipopt galata_dispatch galata_validation)
+    galata_solver_newton galata_solver_ceres galata_solver_ipopt galata_dispatch galata_analyses galata_validation)
 foreach(lib galata_robustness galata_riccati galata_solver_nlopt galata_riccati_collections)
   if(TARGET ${lib})
     list(APPEND galata_install_targets ${lib})
@@ -17,7 +17,7 @@ install(TARGETS ${galata_install_targets} galata_options
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS galata galata-trim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-foreach(dir core/include models/include problems/include solvers/include validation/include
+foreach(dir core/include models/include problems/include solvers/include analyses/include validation/include
             core/robustness/include core/riccati/include validation/riccati/include solvers/nlopt/include)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}")
     install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,7 +4,6 @@ add_library(galata_models
   src/model_file.cpp
   src/yaml_reader.cpp
   src/yaml_document.cpp
-  src/aircraft_modes.cpp
 )
 add_library(galata::models ALIAS galata_models)
 set_target_properties(galata_models PROPERTIES EXPORT_NAME models)

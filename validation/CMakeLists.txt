@@ -36,7 +36,7 @@ set_target_properties(galata_validation PROPERTIES EXPORT_NAME validation)
 target_include_directories(galata_validation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_validation PUBLIC galata::dispatch PRIVATE $<BUILD_INTERFACE:galata::options>)
+target_link_libraries(galata_validation PUBLIC galata::analyses PRIVATE $<BUILD_INTERFACE:galata::options>)
 # Areas owned by the robustness and Riccati work link their libraries here once they exist.
 foreach(lib galata_robustness galata_solver_nlopt galata_riccati galata_riccati_collections)
   if(TARGET ${lib})

@@ -18,7 +18,7 @@
 #include "galata/robustness/margins.hpp"
 #include "galata/robustness/peak_quantity.hpp"
 #include "galata/robustness/sensitivity.hpp"
-#include "galata/solver_nlopt/peak_search.hpp"
+#include "galata/analyses/peak_search.hpp"
 
 namespace {
 
@@ -149,7 +149,7 @@ BENCHMARK(BM_SensitivityPeaks)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)
 
 void BM_DesignRoutePeakSearch(benchmark::State& state) {
   const rb::PeakQuantity q = rb::PeakQuantity::SigmaMax(Modal(static_cast<int>(state.range(0)), 9));
-  for (auto _ : state) benchmark::DoNotOptimize(galata::solver_nlopt::SearchPeak(q));
+  for (auto _ : state) benchmark::DoNotOptimize(galata::SearchPeak(q));
 }
 BENCHMARK(BM_DesignRoutePeakSearch)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 

@@ -10,8 +10,8 @@
 #include "galata/core/jacobian.hpp"
 #include "galata/core/units.hpp"
 #include "galata/models/model_file.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/trim.hpp"
 
 namespace galata {
 namespace {

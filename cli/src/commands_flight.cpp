@@ -6,10 +6,11 @@
 #include "capabilities.hpp"
 #include "galata/core/atmosphere.hpp"
 #include "galata/core/units.hpp"
-#include "galata/models/aircraft_modes.hpp"
+#include "galata/analyses/aircraft_modes.hpp"
 #include "galata/models/model_file.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/loops.hpp"
+#include "galata/analyses/trim.hpp"
 
 namespace galata::cli {
 
@@ -273,38 +274,14 @@ nlohmann::json ModeJson(const Mode& m, const std::vector<std::string>& states) {
           {"participation", p}};
 }
 
+// The loop a --write-system writes, with the CLI's names for the channel lists in errors.
 StateSpace SelectChannels(const StateSpace& s, const std::vector<std::string>& inputs,
                           const std::vector<std::string>& outputs, double gain) {
-  auto index = [](const std::vector<std::string>& names, const std::string& n, const char* what) {
-    const auto it = std::find(names.begin(), names.end(), n);
-    if (it == names.end()) {
-      std::string list;
-      for (const auto& x : names) list += (list.empty() ? "" : ", ") + x;
-      throw UsageError(std::string(what) + " '" + n + "' is not one of: " + list);
-    }
-    return static_cast<int>(it - names.begin());
-  };
-  StateSpace r = s;
-  if (!inputs.empty()) {
-    r.B.resize(s.num_states(), static_cast<int>(inputs.size()));
-    r.inputs.clear();
-    for (std::size_t k = 0; k < inputs.size(); ++k) {
-      r.B.col(static_cast<int>(k)) = s.B.col(index(s.inputs, inputs[k], "--inputs"));
-      r.inputs.push_back(inputs[k]);
-    }
+  try {
+    return BuildLoop(s, {"", inputs, outputs, gain, FeedbackSign::kNegative});
+  } catch (const UnknownChannel& e) {
+    throw UsageError(std::string(e.is_input() ? "--inputs" : "--outputs") + " '" + e.name() + "' is not one of: " + e.choices());
   }
-  if (!outputs.empty()) {
-    r.C.resize(static_cast<int>(outputs.size()), s.num_states());
-    r.outputs.clear();
-    for (std::size_t k = 0; k < outputs.size(); ++k) {
-      r.C.row(static_cast<int>(k)) = s.C.row(index(s.outputs, outputs[k], "--outputs"));
-      r.outputs.push_back(outputs[k]);
-    }
-  }
-  r.B *= gain;
-  r.D = Eigen::MatrixXd::Zero(r.C.rows(), r.B.cols());
-  r.Validate();
-  return r;
 }
 
 Command AttachModes(CLI::App& parent) {

@@ -15,7 +15,7 @@
 #include "galata/robustness/margins.hpp"
 #include "galata/robustness/sensitivity.hpp"
 #include "galata/robustness/singular_values.hpp"
-#include "galata/solver_nlopt/peak_search.hpp"
+#include "galata/analyses/peak_search.hpp"
 
 namespace galata::cli {
 
@@ -83,7 +83,7 @@ nlohmann::json PeakJson(const Peak& p) {
           {"points", p.points}};
 }
 
-nlohmann::json SearchJson(const solver_nlopt::PeakSearchResult& r) {
+nlohmann::json SearchJson(const PeakSearchResult& r) {
   return {{"grid", PeakJson(r.grid)}, {"refined", PeakJson(r.refined)}, {"exact", HinfJson(r.exact)}, {"reported", PeakJson(r.peak)}};
 }
 
@@ -413,7 +413,7 @@ Command AttachHinfnorm(CLI::App& parent) {
 }
 
 // The reason a peak search did not certify its peak, from its exact step.
-std::string PeakFailure(const solver_nlopt::PeakSearchResult& p) {
+std::string PeakFailure(const PeakSearchResult& p) {
   return p.exact.note.empty() ? std::string(ToString(p.exact.status)) : p.exact.note;
 }
 
@@ -428,7 +428,7 @@ Command AttachSigma(CLI::App& parent) {
   return {app, [=](std::ostream& out) {
             const StateSpace s = LoadSystemFile(*path);
             const SigmaResponse r = SingularValues(s, Band(s, *band));
-            const solver_nlopt::PeakSearchResult peak = solver_nlopt::SearchPeak(PeakQuantity::SigmaMax(s));
+            const PeakSearchResult peak = SearchPeak(PeakQuantity::SigmaMax(s));
             const bool certified = IsSuccess(peak.exact.status);
             const int code = certified ? kExitSuccess : ComputationFailed("sigma: the peak gain was not certified: " + PeakFailure(peak));
             const Format f = ParseFormat(*format);
@@ -494,10 +494,10 @@ Command AttachSensitivity(CLI::App& parent) {
                                std::to_string(s.num_inputs()) + " inputs");
             const SensitivityReport r = SensitivityPeaks(s);
             // The design route (grid, then local refinement) runs only on a loop that can be closed.
-            std::optional<solver_nlopt::PeakSearchResult> ms_route, mt_route;
+            std::optional<PeakSearchResult> ms_route, mt_route;
             if (r.status != AnalysisStatus::kIllPosed) {
-              ms_route = solver_nlopt::SearchPeak(PeakQuantity::Sensitivity(s));
-              mt_route = solver_nlopt::SearchPeak(PeakQuantity::ComplementarySensitivity(s));
+              ms_route = SearchPeak(PeakQuantity::Sensitivity(s));
+              mt_route = SearchPeak(PeakQuantity::ComplementarySensitivity(s));
             }
             const auto& g = r.guaranteed;
             const int code = IsSuccess(r.status) ? kExitSuccess

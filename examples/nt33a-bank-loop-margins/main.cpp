@@ -9,8 +9,8 @@
 #include "galata/models/model_file.hpp"
 #include "galata/robustness/disk_margin.hpp"
 #include "galata/robustness/margins.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/trim.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata;

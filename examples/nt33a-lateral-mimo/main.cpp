@@ -15,8 +15,8 @@
 #include "galata/robustness/frequency_response.hpp"
 #include "galata/robustness/sensitivity.hpp"
 #include "galata/robustness/singular_values.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/trim.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata;

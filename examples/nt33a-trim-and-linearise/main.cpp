@@ -2,10 +2,10 @@
 // main route in forty lines. Usage: nt33a_trim_and_linearise <model.yaml>
 #include <cstdio>
 
-#include "galata/models/aircraft_modes.hpp"
+#include "galata/analyses/aircraft_modes.hpp"
 #include "galata/models/model_file.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/trim.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata;

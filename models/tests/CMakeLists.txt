@@ -1,5 +1,5 @@
 galata_add_test(NAME galata_models_unit_tests LABEL unit
-  SOURCES model_file_test.cpp aircraft_model_test.cpp aircraft_modes_test.cpp strict_yaml_test.cpp
+  SOURCES model_file_test.cpp aircraft_model_test.cpp strict_yaml_test.cpp
           malformed_corpus_test.cpp
   LIBS galata::models)
 # The malformed-input corpus and its manifest reader, shared with the CLI's corpus test.

@@ -26,8 +26,8 @@ void Program::Validate() const {
     throw std::invalid_argument("Program '" + name + "': " + what);
   };
   if (variables.empty()) fail("has no variables");
-  if (!equations) fail("has no equations");
-  if (equations->num_inputs() != num_variables())
+  if (!equations && !objective) fail("has neither equations nor an objective");
+  if (equations && equations->num_inputs() != num_variables())
     fail("the equations take " + std::to_string(equations->num_inputs()) + " inputs for " +
          std::to_string(num_variables()) + " variables");
   if (!equation_names.empty() && static_cast<int>(equation_names.size()) != num_equations())
@@ -47,8 +47,10 @@ void Program::Validate() const {
 }
 
 double Program::ResidualNorm(const Eigen::VectorXd& x) const {
+  if (x.size() != num_variables()) return std::numeric_limits<double>::infinity();
+  if (!equations) return 0.0;
   Eigen::VectorXd r(num_equations());
-  if (x.size() != num_variables() || !equations->Evaluate(x.data(), r.data()) || !r.allFinite())
+  if (!equations->Evaluate(x.data(), r.data()) || !r.allFinite())
     return std::numeric_limits<double>::infinity();
   return r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0;
 }

@@ -4,9 +4,70 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ostream>
 #include <stdexcept>
 
 namespace galata {
+
+const char* ToString(SolverId id) {
+  switch (id) {
+    case SolverId::kNewton: return "newton";
+    case SolverId::kCeres: return "ceres";
+    case SolverId::kIpopt: return "ipopt";
+    case SolverId::kNlopt: return "nlopt";
+  }
+  return "unknown";
+}
+
+std::ostream& operator<<(std::ostream& out, SolverId id) { return out << ToString(id); }
+
+const std::vector<SolverId>& AllSolvers() {
+  static const std::vector<SolverId> all = {SolverId::kNewton, SolverId::kCeres, SolverId::kIpopt, SolverId::kNlopt};
+  return all;
+}
+
+const std::vector<SolverId>& EquationSolvers() {
+  static const std::vector<SolverId> equations = {SolverId::kNewton, SolverId::kCeres, SolverId::kIpopt};
+  return equations;
+}
+
+std::vector<std::string> SolverNames(const std::vector<SolverId>& ids) {
+  std::vector<std::string> names;
+  for (SolverId id : ids) names.emplace_back(ToString(id));
+  return names;
+}
+
+SolverId ParseSolverId(const std::string& name) {
+  for (SolverId id : AllSolvers())
+    if (name == ToString(id)) return id;
+  std::string list;
+  for (const auto& n : SolverNames(AllSolvers())) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown solver '" + name + "'; choose one of: " + list);
+}
+
+const char* ToString(LocalAlgorithm algorithm) {
+  switch (algorithm) {
+    case LocalAlgorithm::kBobyqa: return "bobyqa";
+    case LocalAlgorithm::kCobyla: return "cobyla";
+    case LocalAlgorithm::kNelderMead: return "nelder_mead";
+    case LocalAlgorithm::kSubplex: return "subplex";
+  }
+  return "unknown";
+}
+
+void LocalSearchOptions::Validate(std::size_t dimension) const {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("LocalSearchOptions: " + what); };
+  if (!(x_relative_tolerance >= 0.0) || !std::isfinite(x_relative_tolerance))
+    fail("x_relative_tolerance must be finite and non-negative");
+  if (!(f_relative_tolerance >= 0.0) || !std::isfinite(f_relative_tolerance))
+    fail("f_relative_tolerance must be finite and non-negative");
+  if (max_evaluations < 1) fail("max_evaluations must be at least 1");
+  if (!initial_step.empty() && initial_step.size() != dimension)
+    fail("initial_step has " + std::to_string(initial_step.size()) + " entries for " + std::to_string(dimension) +
+         " variables");
+  for (double s : initial_step)
+    if (!(s > 0.0) || !std::isfinite(s)) fail("initial_step entries must be positive and finite");
+}
 
 void SolverOptions::Validate() const {
   if (max_iterations < 1) throw std::invalid_argument("SolverOptions: max_iterations must be at least 1");

@@ -10,7 +10,7 @@
 
 #include "galata/models/model_file.hpp"
 #include "galata/problems/trim_catalogue.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/trim.hpp"
 #include "galata/testing/matrix_compare.hpp"
 #include "ipopt/dense_kkt_solver.hpp"
 

@@ -9,7 +9,7 @@
 #include "galata/testing/matrix_compare.hpp"
 #include "galata/problems/flight_dynamics.hpp"
 #include "galata/problems/trim_catalogue.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/trim.hpp"
 
 namespace galata {
 namespace {

@@ -1,5 +1,5 @@
 // Validation cases of the frequency-domain robustness numerics (galata::robustness and the
-// design-route peak search in galata::solver_nlopt).
+// design-route peak search in galata::analyses).
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -21,7 +21,7 @@
 #include "galata/robustness/peak_quantity.hpp"
 #include "galata/robustness/sensitivity.hpp"
 #include "galata/robustness/singular_values.hpp"
-#include "galata/solver_nlopt/peak_search.hpp"
+#include "galata/analyses/peak_search.hpp"
 #include "galata/validation/reference_data.hpp"
 
 namespace galata::validation {
@@ -499,12 +499,12 @@ std::vector<Case> RobustnessCases() {
     c.measure = [] {
       std::vector<Figure> f;
       auto stages = [&](const std::string& name, const rb::PeakQuantity& q, double exact) {
-        solver_nlopt::PeakSearchOptions o;
+        PeakSearchOptions o;
         o.grid.points_per_decade = 8;
         o.grid.points_per_mode = 0;
         o.grid.low_rad_s = 0.1;
         o.grid.high_rad_s = 100.0;
-        const solver_nlopt::PeakSearchResult r = solver_nlopt::SearchPeak(q, o);
+        const PeakSearchResult r = SearchPeak(q, o);
         f.push_back({name + ": grid (8 points/decade, no mode packing)", Sig(r.grid.value, 12), Sig(exact, 12),
                      "lower bound, " + std::to_string(r.grid.points) + " points"});
         f.push_back({name + ": after NLopt", Sig(r.refined.value, 12), Sig(exact, 12),

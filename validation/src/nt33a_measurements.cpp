@@ -4,9 +4,9 @@
 #include <map>
 
 #include "galata/core/units.hpp"
-#include "galata/models/aircraft_modes.hpp"
+#include "galata/analyses/aircraft_modes.hpp"
 #include "galata/models/model_file.hpp"
-#include "galata/solvers/linearize.hpp"
+#include "galata/analyses/linearize.hpp"
 #include "galata/validation/measurements.hpp"
 #include "galata/validation/reference_data.hpp"
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "galata/core/units.hpp"
-#include "galata/models/aircraft_modes.hpp"
+#include "galata/analyses/aircraft_modes.hpp"
 #include "galata/validation/measurements.hpp"
 
 namespace galata::validation {

@@ -6,10 +6,12 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <typeinfo>
+#include <concepts>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "galata/core/dual.hpp"
 
 namespace galata {
 
@@ -22,20 +24,53 @@ struct VariableSpec {
 };
 
 // y = f(x) with fixed sizes, written once as a templated functor and evaluated here in
-// double. Adaptors that differentiate the functor themselves (Ceres, with Jets) reach the
-// typed functor through functor_type() and functor().
+// double, and, when the functor is templated, differentiated exactly: the Jacobian route is
+// captured at construction (forward-mode dual numbers, core/dual.hpp), so any solver can use
+// it without knowing the functor's type.
 class ProgramFunction {
  public:
   virtual ~ProgramFunction() = default;
   virtual int num_inputs() const = 0;
   virtual int num_outputs() const = 0;
   virtual bool Evaluate(const double* x, double* y) const = 0;
-  virtual const std::type_info& functor_type() const = 0;
-  virtual const void* functor() const = 0;
+  // True when EvaluateWithJacobian gives exact derivatives (the functor is templated).
+  virtual bool has_jacobian() const = 0;
+  // y = f(x) and J = df/dx, row-major num_outputs x num_inputs. y comes from the same
+  // evaluation as J (the dual numbers' values). False when the function cannot be evaluated
+  // at x, or has no Jacobian route.
+  virtual bool EvaluateWithJacobian(const double* x, double* y, double* jacobian_row_major) const = 0;
 };
 
-// Wraps a functor with `template <typename T> bool operator()(const T* x, T* y) const` and
-// `int num_inputs() const`, `int num_outputs() const`.
+// The number of input directions differentiated per evaluation.
+inline constexpr int kJacobianStride = 8;
+
+template <typename Functor>
+concept DifferentiableFunctor = requires(const Functor& f, const Dual<kJacobianStride>* x,
+                                         Dual<kJacobianStride>* y) {
+  { f(x, y) } -> std::convertible_to<bool>;
+};
+
+// y = f(x) and its Jacobian by forward-mode dual numbers, kJacobianStride directions at a time.
+template <typename Functor>
+bool DualJacobian(const Functor& f, int n, int m, const double* x, double* y, double* jacobian) {
+  using D = Dual<kJacobianStride>;
+  std::vector<D> xd(n), yd(m);
+  int start = 0;
+  do {  // once at least, so that y is set when there are no inputs
+    for (int i = 0; i < n; ++i)
+      xd[i] = (i >= start && i < start + kJacobianStride) ? D(x[i], i - start) : D(x[i]);
+    if (!f(xd.data(), yd.data())) return false;
+    if (start == 0)
+      for (int r = 0; r < m; ++r) y[r] = yd[r].a;
+    for (int r = 0; r < m; ++r)
+      for (int k = 0; k < kJacobianStride && start + k < n; ++k) jacobian[r * n + start + k] = yd[r].v[k];
+    start += kJacobianStride;
+  } while (start < n);
+  return true;
+}
+
+// Wraps a functor with `bool operator()(const T* x, T* y) const` (templated on T, or for
+// double only) and `int num_inputs() const`, `int num_outputs() const`.
 template <typename Functor>
 class FunctorProgramFunction final : public ProgramFunction {
  public:
@@ -43,8 +78,14 @@ class FunctorProgramFunction final : public ProgramFunction {
   int num_inputs() const override { return f_.num_inputs(); }
   int num_outputs() const override { return f_.num_outputs(); }
   bool Evaluate(const double* x, double* y) const override { return f_(x, y); }
-  const std::type_info& functor_type() const override { return typeid(Functor); }
-  const void* functor() const override { return &f_; }
+  bool has_jacobian() const override { return DifferentiableFunctor<Functor>; }
+  bool EvaluateWithJacobian(const double* x, double* y, double* jacobian) const override {
+    if constexpr (DifferentiableFunctor<Functor>) {
+      return DualJacobian(f_, num_inputs(), num_outputs(), x, y, jacobian);
+    } else {
+      return false;
+    }
+  }
   const Functor& typed() const { return f_; }
 
  private:
@@ -60,7 +101,7 @@ struct Program {
   std::string name;
   std::vector<VariableSpec> variables;
   std::vector<std::string> equation_names;
-  std::shared_ptr<const ProgramFunction> equations;  // r(x) = 0
+  std::shared_ptr<const ProgramFunction> equations;  // r(x) = 0; optional when there is an objective
   std::shared_ptr<const ProgramFunction> objective;  // optional: minimise f(x) (one output)
   std::string objective_name;
   double tolerance = 1e-9;  // on max |r_i|
@@ -73,7 +114,7 @@ struct Program {
   Eigen::VectorXd Upper() const;
 
   // Throws std::invalid_argument for inconsistent sizes, inverted or NaN bounds, a start point
-  // outside the bounds, a missing equation function or a non-positive tolerance.
+  // outside the bounds, neither equations nor an objective or a non-positive tolerance.
   void Validate() const;
 
   // max |r_i(x)|, or +inf if the equations cannot be evaluated at x.

@@ -7,7 +7,7 @@
 #include "galata/core/modal.hpp"
 #include "galata/core/state_space.hpp"
 #include "galata/problems/flight_dynamics.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/trim.hpp"
 
 namespace galata::validation {
 

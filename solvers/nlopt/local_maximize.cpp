@@ -1,4 +1,5 @@
-#include "galata/solver_nlopt/local_maximize.hpp"
+#include "local_maximize.hpp"
+
 #include "galata/core/format.hpp"
 
 #include <cmath>
@@ -7,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "galata/solver_nlopt/nlopt_status.hpp"
+#include "nlopt_status.hpp"
 
 namespace galata::solver_nlopt {
 
@@ -69,36 +70,6 @@ void Require(bool ok, const std::string& what) {
 }
 
 }  // namespace
-
-const char* ToString(LocalAlgorithm algorithm) {
-  switch (algorithm) {
-    case LocalAlgorithm::kBobyqa:
-      return "bobyqa";
-    case LocalAlgorithm::kCobyla:
-      return "cobyla";
-    case LocalAlgorithm::kNelderMead:
-      return "nelder_mead";
-    case LocalAlgorithm::kSubplex:
-      return "subplex";
-  }
-  return "unknown";
-}
-
-void LocalMaximizeOptions::Validate(std::size_t dimension) const {
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("LocalMaximizeOptions: " + what);
-  };
-  if (!(x_relative_tolerance >= 0.0) || !std::isfinite(x_relative_tolerance))
-    fail("x_relative_tolerance must be finite and non-negative");
-  if (!(f_relative_tolerance >= 0.0) || !std::isfinite(f_relative_tolerance))
-    fail("f_relative_tolerance must be finite and non-negative");
-  if (max_evaluations < 1) fail("max_evaluations must be at least 1");
-  if (!initial_step.empty() && initial_step.size() != dimension)
-    fail("initial_step has " + std::to_string(initial_step.size()) + " entries for " +
-         std::to_string(dimension) + " variables");
-  for (double s : initial_step)
-    if (!(s > 0.0) || !std::isfinite(s)) fail("initial_step entries must be positive and finite");
-}
 
 LocalMaximizeResult MaximizeLocally(const Objective& objective, const std::vector<double>& start,
                                     const std::vector<double>& lower,

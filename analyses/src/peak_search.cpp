@@ -1,11 +1,11 @@
-#include "galata/solver_nlopt/peak_search.hpp"
+#include "galata/analyses/peak_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace galata::solver_nlopt {
+namespace galata {
 
 namespace {
 
@@ -21,6 +21,21 @@ std::vector<std::complex<double>> Modes(const robustness::PeakQuantity& q) {
   }
   return poles;
 }
+
+// -quantity(10^x) as a program function of x = log10(frequency): the peak search minimises it.
+class NegatedQuantity {
+ public:
+  explicit NegatedQuantity(const robustness::PeakQuantity& q) : q_(q) {}
+  int num_inputs() const { return 1; }
+  int num_outputs() const { return 1; }
+  bool operator()(const double* x, double* y) const {
+    y[0] = -q_.Evaluate(std::pow(10.0, x[0]));
+    return true;
+  }
+
+ private:
+  const robustness::PeakQuantity& q_;
+};
 
 }  // namespace
 
@@ -61,13 +76,18 @@ PeakSearchResult SearchPeak(const robustness::PeakQuantity& quantity,
     r.bracket_low_rad_s = i > 0 ? w[i - 1] : grid.band_low_rad_s;
     r.bracket_high_rad_s = i + 1 < w.size() ? w[i + 1] : grid.band_high_rad_s;
     const double lo = std::log10(r.bracket_low_rad_s), hi = std::log10(r.bracket_high_rad_s);
-    LocalMaximizeOptions local = options.local;
-    if (local.initial_step.empty() && hi > lo) local.initial_step = {0.25 * (hi - lo)};
-    r.solve = MaximizeLocally(
-        [&](const std::vector<double>& x) { return quantity.Evaluate(std::pow(10.0, x[0])); },
-        {std::log10(w[i])}, {lo}, {hi}, local);
-    r.frequency_rad_s = std::pow(10.0, r.solve.x[0]);
-    r.value = r.solve.value;
+    SolverOptions solver_options;
+    solver_options.local_search = options.local;
+    if (solver_options.local_search.initial_step.empty() && hi > lo)
+      solver_options.local_search.initial_step = {0.25 * (hi - lo)};
+    Program p;
+    p.name = "peak refinement";
+    p.variables = {{"log10_frequency", std::log10(w[i]), lo, hi, 1.0}};
+    p.objective = MakeProgramFunction(NegatedQuantity(quantity));
+    p.objective_name = "-peak quantity";
+    r.solve = Solve(p, SolverId::kNlopt, solver_options);
+    r.frequency_rad_s = std::pow(10.0, r.solve.last_iterate(0));
+    r.value = -r.solve.objective;
     out.refined.points += r.solve.evaluations;
     // Whatever the local search's status, its best value was really taken: a valid bound.
     if (r.value > out.refined.value) {
@@ -92,4 +112,4 @@ PeakSearchResult SearchPeak(const robustness::PeakQuantity& quantity,
   return out;
 }
 
-}  // namespace galata::solver_nlopt
+}  // namespace galata

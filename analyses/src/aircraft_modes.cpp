@@ -1,4 +1,4 @@
-#include "galata/models/aircraft_modes.hpp"
+#include "galata/analyses/aircraft_modes.hpp"
 
 #include <algorithm>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "galata/solver_nlopt/nlopt_status.hpp"
+#include "nlopt/nlopt_status.hpp"
 
 #include <gtest/gtest.h>
 #include <nlopt.h>

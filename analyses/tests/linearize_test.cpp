@@ -1,11 +1,11 @@
-// Autodiff (Ceres Jets through the templated functor) against Richardson central differences,
+// Autodiff (dual numbers through the templated functor) against Richardson central differences,
 // at trim and at awkward points.
 #include <gtest/gtest.h>
 
 #include "galata/models/model_file.hpp"
 #include "galata/testing/matrix_compare.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/trim.hpp"
 
 namespace galata {
 namespace {

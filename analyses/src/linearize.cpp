@@ -1,14 +1,53 @@
-#include "galata/solvers/linearize.hpp"
+#include "galata/analyses/linearize.hpp"
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
-#include "../ceres/ceres_solver.hpp"
+#include "galata/problems/program.hpp"
 
 namespace galata {
 
 const char* ToString(LinearizationMethod m) {
   return m == LinearizationMethod::kAutodiff ? "autodiff" : "fd";
+}
+
+namespace {
+
+// The flight dynamics as one function of [x u], for the dual-number Jacobian.
+struct StackedFlightDynamics {
+  const FlightDynamics& f;
+  int num_inputs() const { return kNumFlightStates + kNumFlightInputs; }
+  int num_outputs() const { return kNumFlightStates; }
+  template <typename T>
+  bool operator()(const T* xu, T* xdot) const {
+    return f(xu, xu + kNumFlightStates, xdot);
+  }
+};
+
+}  // namespace
+
+Linearization LinearizeByAutodiff(const AircraftModel& model, const Eigen::VectorXd& x0,
+                                  const Eigen::VectorXd& u0) {
+  if (x0.size() != kNumFlightStates || u0.size() != kNumFlightInputs)
+    throw std::invalid_argument("LinearizeByAutodiff: expected 12 states and 4 inputs");
+  const FlightDynamics dynamics(model);
+  const StackedFlightDynamics f{dynamics};
+  constexpr int kIn = kNumFlightStates + kNumFlightInputs;
+  Eigen::Matrix<double, kIn, 1> xu;
+  xu << x0, u0;
+  Eigen::Matrix<double, kNumFlightStates, 1> xdot;
+  Eigen::Matrix<double, kNumFlightStates, kIn, Eigen::RowMajor> jacobian;
+  if (!DualJacobian(f, kIn, kNumFlightStates, xu.data(), xdot.data(), jacobian.data()) || !jacobian.allFinite())
+    throw std::runtime_error("LinearizeByAutodiff: the model cannot be evaluated at the point");
+  Linearization lin;
+  lin.method = "autodiff_forward_dual";
+  lin.x0 = x0;
+  lin.u0 = u0;
+  lin.A = jacobian.leftCols(kNumFlightStates);
+  lin.B = jacobian.rightCols(kNumFlightInputs);
+  lin.function_evaluations = (kIn + kJacobianStride - 1) / kJacobianStride;
+  return lin;
 }
 
 Linearization Linearize(const AircraftModel& model, const Eigen::VectorXd& x0,

@@ -9,14 +9,14 @@
 #include "galata/robustness/hinf_norm.hpp"
 #include "galata/robustness/peak.hpp"
 #include "galata/robustness/peak_quantity.hpp"
-#include "galata/solver_nlopt/local_maximize.hpp"
+#include "galata/dispatch/dispatch.hpp"
 
-namespace galata::solver_nlopt {
+namespace galata {
 
 struct PeakSearchOptions {
   robustness::FrequencyGridOptions grid;
   int seeds = 3;               // grid maxima refined locally
-  LocalMaximizeOptions local;  // in log10 of the frequency, within the neighbouring grid points
+  LocalSearchOptions local;  // in log10 of the frequency, within the neighbouring grid points
   bool exact_check = true;
   robustness::HinfNormOptions exact;
   void Validate() const;  // throws std::invalid_argument naming the field
@@ -28,7 +28,7 @@ struct LocalRefinement {
   double bracket_high_rad_s = 0.0;
   double frequency_rad_s = 0.0;
   double value = 0.0;
-  LocalMaximizeResult solve;
+  SolveResult solve;  // NLopt through the dispatch point (SolverId::kNlopt)
 };
 
 struct PeakSearchResult {
@@ -42,4 +42,4 @@ struct PeakSearchResult {
 PeakSearchResult SearchPeak(const robustness::PeakQuantity& quantity,
                             const PeakSearchOptions& options = {});
 
-}  // namespace galata::solver_nlopt
+}  // namespace galata

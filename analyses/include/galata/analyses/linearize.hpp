@@ -1,7 +1,7 @@
 #pragma once
 // Linearisation about a trim point, two independent ways: central differences with a
-// Richardson error estimate per entry, and Ceres automatic differentiation (Jets through the
-// same templated functor). Each checks the other.
+// Richardson error estimate per entry, and forward-mode automatic differentiation (dual
+// numbers through the same templated functor). Each checks the other.
 #include <string>
 
 #include "galata/problems/flight_dynamics.hpp"
@@ -13,6 +13,9 @@ const char* ToString(LinearizationMethod m);
 
 Linearization Linearize(const AircraftModel& model, const Eigen::VectorXd& x0,
                         const Eigen::VectorXd& u0, LinearizationMethod method);
+// Exact up to rounding; throws std::runtime_error when the model cannot be evaluated.
+Linearization LinearizeByAutodiff(const AircraftModel& model, const Eigen::VectorXd& x0,
+                                  const Eigen::VectorXd& u0);
 
 struct LinearizationComparison {
   double max_abs_difference = 0.0;

@@ -1,4 +1,4 @@
-#include "galata/solver_nlopt/local_maximize.hpp"
+#include "nlopt/local_maximize.hpp"
 
 #include <gtest/gtest.h>
 

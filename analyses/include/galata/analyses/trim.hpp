@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "galata/problems/trim_problem.hpp"
-#include "galata/solvers/solver.hpp"
+#include "galata/dispatch/dispatch.hpp"
 
 namespace galata {
 
@@ -21,7 +21,7 @@ struct TrimResult {
   bool trimmed() const { return solve.converged() && point.has_value(); }
 };
 
-TrimResult Trim(const AircraftModel& model, const TrimProblem& problem, const std::string& solver,
+TrimResult Trim(const AircraftModel& model, const TrimProblem& problem, SolverId solver,
                 const SolverOptions& options = {});
 
 }  // namespace galata

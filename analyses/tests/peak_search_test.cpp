@@ -1,4 +1,4 @@
-#include "galata/solver_nlopt/peak_search.hpp"
+#include "galata/analyses/peak_search.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "galata/robustness/peak_quantity.hpp"
 #include "galata/testing/matrix_compare.hpp"
 
-namespace galata::solver_nlopt {
+namespace galata {
 namespace {
 
 using galata::testing::RelativeError;
@@ -137,4 +137,4 @@ TEST(PeakSearch, WorksOnTheUnitCircle) {
 }
 
 }  // namespace
-}  // namespace galata::solver_nlopt
+}  // namespace galata

@@ -1,8 +1,10 @@
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/trim.hpp"
+
+#include <limits>
 
 namespace galata {
 
-TrimResult Trim(const AircraftModel& model, const TrimProblem& problem, const std::string& solver,
+TrimResult Trim(const AircraftModel& model, const TrimProblem& problem, SolverId solver,
                 const SolverOptions& options) {
   TrimResult t;
   t.problem = problem;

@@ -4,8 +4,8 @@
 
 #include "galata/models/model_file.hpp"
 #include "galata/testing/matrix_compare.hpp"
-#include "galata/solvers/linearize.hpp"
-#include "galata/solvers/trim.hpp"
+#include "galata/analyses/linearize.hpp"
+#include "galata/analyses/trim.hpp"
 
 namespace galata {
 namespace {

@@ -1,28 +1,18 @@
 #pragma once
-// Bounded local maximisation of a scalar function of one or a few variables with NLopt's
-// derivative-free local algorithms. Exceptions from the objective never cross NLopt's C
-// callback: they are caught there, the run is stopped, and the result says so.
+// The NLopt adaptor's engine (private to solvers/nlopt): bounded local maximisation of a
+// scalar function of one or a few variables with NLopt's derivative-free local algorithms.
+// Exceptions from the objective never cross NLopt's C callback: they are caught there, the
+// run is stopped, and the result says so.
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "galata/solvers/solve_status.hpp"
+#include "galata/solvers/solver.hpp"
 
 namespace galata::solver_nlopt {
 
-enum class LocalAlgorithm { kBobyqa, kCobyla, kNelderMead, kSubplex };
-const char* ToString(LocalAlgorithm algorithm);
-
-struct LocalMaximizeOptions {
-  LocalAlgorithm algorithm = LocalAlgorithm::kBobyqa;
-  double x_relative_tolerance = 1e-10;
-  double f_relative_tolerance = 0.0;  // 0: not used
-  int max_evaluations = 200;
-  std::vector<double> initial_step;  // empty: NLopt's default
-  // Throws std::invalid_argument naming the field; `dimension` checks initial_step.
-  void Validate(std::size_t dimension) const;
-};
+using LocalMaximizeOptions = LocalSearchOptions;
 
 struct LocalMaximizeResult {
   SolveStatus status = SolveStatus::kNotRun;

@@ -1,0 +1,42 @@
+#pragma once
+// A feedback loop picked out of a plant: the inputs the controller drives, the outputs it
+// feeds back, a scalar gain and the sign of the feedback. The loop transfer L is what the
+// robustness analyses take, under their convention of negative unit feedback around L.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "galata/core/state_space.hpp"
+
+namespace galata {
+
+enum class FeedbackSign { kNegative, kPositive };
+const char* ToString(FeedbackSign sign);
+
+struct LoopSpec {
+  std::string name;
+  std::vector<std::string> inputs;   // plant inputs, in loop order; empty: all of them
+  std::vector<std::string> outputs;  // plant outputs, in loop order; empty: all of them
+  double gain = 1.0;
+  FeedbackSign feedback = FeedbackSign::kNegative;
+};
+
+// A channel name that the plant does not have.
+class UnknownChannel : public std::invalid_argument {
+ public:
+  UnknownChannel(bool is_input, std::string name, std::string choices);
+  bool is_input() const { return is_input_; }
+  const std::string& name() const { return name_; }
+  const std::string& choices() const { return choices_; }  // "a, b, c"
+
+ private:
+  bool is_input_;
+  std::string name_, choices_;
+};
+
+// L = k C_o (sI - A)^-1 B_i + k D_oi with k = gain for negative feedback and -gain for
+// positive (u = +y around L is u = -y around -L). Throws UnknownChannel for a name the plant
+// lacks and std::invalid_argument for a non-finite gain or a malformed plant.
+StateSpace BuildLoop(const StateSpace& plant, const LoopSpec& spec);
+
+}  // namespace galata

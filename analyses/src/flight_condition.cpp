@@ -1,0 +1,96 @@
+#include "galata/analyses/flight_condition.hpp"
+
+#include <stdexcept>
+
+namespace galata {
+
+const char* ToString(PlantAxis axis) {
+  switch (axis) {
+    case PlantAxis::kLongitudinal: return "longitudinal";
+    case PlantAxis::kLateral: return "lateral";
+    case PlantAxis::kFull: return "full";
+  }
+  return "unknown";
+}
+
+PlantAxis ParsePlantAxis(const std::string& text) {
+  if (text == "longitudinal") return PlantAxis::kLongitudinal;
+  if (text == "lateral") return PlantAxis::kLateral;
+  if (text == "full") return PlantAxis::kFull;
+  throw std::invalid_argument("unknown axis '" + text + "'; choose one of: longitudinal, lateral, full");
+}
+
+const char* ToString(PointStatus status) {
+  switch (status) {
+    case PointStatus::kNotRun: return "not_run";
+    case PointStatus::kAnalysed: return "analysed";
+    case PointStatus::kNotTrimmed: return "not_trimmed";
+    case PointStatus::kLinearizationFailed: return "linearization_failed";
+  }
+  return "unknown";
+}
+
+LoopAnalysis AnalyseLoop(const LoopDeclaration& declaration, const StateSpace& loop,
+                         const PointAnalysisOptions& options) {
+  LoopAnalysis a;
+  a.declaration = declaration;
+  a.loop = loop;
+  const bool siso = loop.num_inputs() == 1 && loop.num_outputs() == 1;
+  const bool square = loop.num_inputs() == loop.num_outputs();
+  const std::string shape = std::to_string(loop.num_outputs()) + "x" + std::to_string(loop.num_inputs());
+  if (options.margins) {
+    if (siso) a.margins = robustness::StabilityMargins(loop);
+    else a.notes.push_back("margins not computed: classical margins need a SISO loop, this one is " + shape);
+  }
+  if (options.disk_margins) {
+    if (siso) a.disk_margins.push_back(robustness::DiskMargin(loop, options.disk_skew));
+    else if (square) a.disk_margins = robustness::LoopAtATimeDiskMargins(loop, options.disk_skew);
+    else a.notes.push_back("disk margins not computed: they need a square loop, this one is " + shape);
+  }
+  if (options.sensitivity) {
+    if (square) a.sensitivity = robustness::SensitivityPeaks(loop);
+    else a.notes.push_back("sensitivity peaks not computed: S = (I + L)^-1 needs a square loop, this one is " + shape);
+  }
+  if (options.hinf_norm) a.hinf_norm = robustness::HinfNorm(loop);
+  return a;
+}
+
+FlightConditionAnalysis AnalyseFlightCondition(const AircraftModel& model, const TrimProblem& condition,
+                                               const PointAnalysisOptions& options) {
+  FlightConditionAnalysis r;
+  r.trim = Trim(model, condition, options.solver, options.solver_options);
+  if (!r.trim.trimmed()) {
+    r.status = PointStatus::kNotTrimmed;
+    r.message = "did not trim with " + options.solver + ": " + ToString(r.trim.solve.status) + ": " + r.trim.solve.message;
+    return r;
+  }
+  const Eigen::VectorXd x = FlightStateAt(*r.trim.point), u = FlightInputsAt(*r.trim.point);
+  try {
+    r.linearization = Linearize(model, x, u, options.linearization);
+    if (options.cross_check) {
+      const bool primary_is_ad = options.linearization == LinearizationMethod::kAutodiff;
+      r.cross_check_linearization = Linearize(
+          model, x, u, primary_is_ad ? LinearizationMethod::kCentralDifference : LinearizationMethod::kAutodiff);
+      r.cross_check = primary_is_ad ? CompareLinearizations(*r.cross_check_linearization, *r.linearization)
+                                    : CompareLinearizations(*r.linearization, *r.cross_check_linearization);
+    }
+  } catch (const std::runtime_error& e) {
+    r.status = PointStatus::kLinearizationFailed;
+    r.message = e.what();
+    return r;
+  }
+  r.longitudinal = LongitudinalSubsystem(*r.linearization);
+  r.lateral = LateralSubsystem(*r.linearization);
+  r.longitudinal_modes = LongitudinalModes(r.longitudinal);
+  r.lateral_modes = LateralModes(r.lateral);
+  for (const LoopDeclaration& d : options.loops) {
+    const StateSpace plant = d.axis == PlantAxis::kLongitudinal ? r.longitudinal
+                             : d.axis == PlantAxis::kLateral    ? r.lateral
+                                                                : r.linearization->AsStateSpace();
+    r.loops.push_back(AnalyseLoop(d, BuildLoop(plant, d.loop), options));
+  }
+  r.status = PointStatus::kAnalysed;
+  return r;
+}
+
+}  // namespace galata
