@@ -19,17 +19,6 @@ include(GNUInstallDirs)
 include(cmake/GalataOptions.cmake)
 include(cmake/GalataDependencies.cmake)
 
-# The git revision is baked in at configure time for `galata --version`.
-execute_process(
-  COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
-  OUTPUT_VARIABLE GALATA_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT GALATA_GIT_REVISION)
-  set(GALATA_GIT_REVISION "unknown")
-endif()
-
 if(GALATA_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)

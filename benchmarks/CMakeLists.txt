@@ -1,4 +1,4 @@
 # Speed and memory targets live here (Google Benchmark), never in timed unit tests.
 add_subdirectory(trim)
-add_subdirectory(robustness)  # owned by the robustness work
-add_subdirectory(riccati)     # owned by the Riccati work
+add_subdirectory(robustness)
+add_subdirectory(riccati)

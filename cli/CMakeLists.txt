@@ -15,13 +15,10 @@ add_library(galata_cli STATIC
   "${GALATA_VERSION_CPP}")
 add_dependencies(galata_cli galata_version_info)
 target_include_directories(galata_cli PUBLIC src)
-target_link_libraries(galata_cli PUBLIC galata::validation galata::dispatch CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(galata_cli
+  PUBLIC galata::validation galata::dispatch galata::robustness galata::solver_nlopt galata::riccati
+         galata::riccati_collections CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE galata::options)
-foreach(lib galata_robustness galata_solver_nlopt galata_riccati galata_riccati_collections)
-  if(TARGET ${lib})
-    target_link_libraries(galata_cli PUBLIC ${lib})
-  endif()
-endforeach()
 
 add_executable(galata src/galata_main.cpp)
 target_link_libraries(galata PRIVATE galata_cli galata::options)

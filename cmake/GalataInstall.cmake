@@ -2,15 +2,10 @@
 # so that design studies can `find_package(galata)`.
 include(CMakePackageConfigHelpers)
 
-set(galata_install_targets galata_core galata_models galata_problems galata_solvers
-    galata_solver_newton galata_solver_ceres galata_solver_ipopt galata_dispatch galata_validation)
-foreach(lib galata_robustness galata_riccati galata_solver_nlopt galata_riccati_collections)
-  if(TARGET ${lib})
-    list(APPEND galata_install_targets ${lib})
-  endif()
-endforeach()
-
-install(TARGETS ${galata_install_targets} galata_options
+install(TARGETS galata_core galata_robustness galata_riccati galata_models galata_problems
+                galata_solvers galata_solver_newton galata_solver_ceres galata_solver_ipopt
+                galata_solver_nlopt galata_dispatch galata_validation galata_riccati_collections
+                galata_options
   EXPORT galataTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -19,9 +14,7 @@ install(TARGETS galata galata-trim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 foreach(dir core/include models/include problems/include solvers/include validation/include
             core/robustness/include core/riccati/include validation/riccati/include solvers/nlopt/include)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}")
-    install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  endif()
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES "${PROJECT_SOURCE_DIR}/models/nt33a/nt33a-fc1.yaml" "${PROJECT_SOURCE_DIR}/models/nt33a/PROVENANCE.md"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/galata/models/nt33a)

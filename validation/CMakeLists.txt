@@ -11,7 +11,7 @@ add_custom_command(
   COMMENT "Embedding the reference files"
   VERBATIM)
 
-add_subdirectory(riccati)   # CAREX/DAREX generators and data (owned by the Riccati work)
+add_subdirectory(riccati)   # galata::riccati_collections: CAREX/DAREX generators and data
 
 add_library(galata_validation
   "${GALATA_REFERENCE_CPP}"
@@ -36,13 +36,10 @@ set_target_properties(galata_validation PROPERTIES EXPORT_NAME validation)
 target_include_directories(galata_validation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_validation PUBLIC galata::dispatch PRIVATE $<BUILD_INTERFACE:galata::options>)
-# Areas owned by the robustness and Riccati work link their libraries here once they exist.
-foreach(lib galata_robustness galata_solver_nlopt galata_riccati galata_riccati_collections)
-  if(TARGET ${lib})
-    target_link_libraries(galata_validation PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(galata_validation
+  PUBLIC galata::dispatch
+  PRIVATE galata::robustness galata::solver_nlopt galata::riccati galata::riccati_collections
+          $<BUILD_INTERFACE:galata::options>)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

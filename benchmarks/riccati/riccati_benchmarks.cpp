@@ -1,6 +1,6 @@
 // Riccati benchmarks (Google Benchmark). Speed targets live here, not in tests.
-// Target (issue 5): no slower than SLICOT's SB02OD for n >= 20; on this machine class SB02OD
-// takes about 30 ms for the 100-state CAREX 4.2 and about 32 ms for a 100-state DARE.
+// Target (issue 5): no slower than SLICOT's SB02OD for n >= 20. The measured times, galata's
+// and SB02OD's, are recorded in docs/adr/0003-riccati-routes.md.
 //   BM_CarexHeatFlow/<n>/<v>  CAREX 4.2 (heat flow in a thin rod) at n = 20, 50, 100
 //   BM_CarexSprings/<l>       CAREX 4.3 (coupled springs, dashpots and masses, n = 2l) at n = 20, 100
 //   BM_DareRandom/<n>/<v>     a dense DARE: A with spectral radius 1.2, m = n / 10, Q = I, R = I
@@ -12,12 +12,10 @@
 //                             without refinement); the label carries the status
 //   BM_HamiltonianSchur/<n>   for comparison, the 2n-order Schur step alone: DGEES (Schur
 //                             vectors, no ordering) on the Hamiltonian of the same matrices
-// From 20 to 200 states the automatic route of both equations is the structure-preserving doubling
-// (label "structure-preserving doubling"), with the direct routes as fallback.
 // Counters: normalized_residual (the answer's evidence), refinement_steps, condition_estimate
-// (NaN when not estimated), and the method in
-// the label. Each solve includes the verification (residual, closed-loop eigenvalues) and the
-// condition estimate, as a user's call does.
+// (NaN when not estimated), and the method in the label (the automatic route, chosen as
+// docs/adr/0003-riccati-routes.md records). Each solve includes the verification (residual,
+// closed-loop eigenvalues) and the condition estimate, as a user's call does.
 #include <benchmark/benchmark.h>
 
 #include <random>

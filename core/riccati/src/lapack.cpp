@@ -115,13 +115,12 @@ lapack_int SelectedColumns(const Aligned<lapack_logical>& sel, const Eigen::Vect
 
 namespace {
 
-// Below order 75 DHSEQR runs its double-shift QR, DLAHQR (IPARMQ's NMIN); in the LAPACK
-// Debian ships, that routine takes 1.5-2x the time of Eigen's double-shift QR on the same
-// matrix (measured at orders 20..75, Hamiltonian and random matrices), so those Schur forms
+// Below order 75 DHSEQR runs its double-shift QR, DLAHQR (IPARMQ's NMIN), which in the LAPACK
+// Debian ships is slower than Eigen's double-shift QR on the same matrix, so those Schur forms
 // come from Eigen, standardized as LAPACK's own. Below order 16 the time is immaterial either
 // way and DGEES stays: its balancing permutation and DLAHQR's deflation test (Ahues &
-// Tisseur), which Eigen lacks, keep graded examples accurate (CAREX 2.4 at epsilon = 1e-6:
-// error 4e-14 against the exact X, 9e-11 through Eigen's QR).
+// Tisseur), which Eigen lacks, keep graded examples accurate. The measurements:
+// docs/adr/0003-riccati-routes.md.
 constexpr Eigen::Index kEigenSchurMinOrder = 16;
 constexpr Eigen::Index kSmallSchurOrder = 75;
 

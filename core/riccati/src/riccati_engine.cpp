@@ -18,23 +18,20 @@ namespace galata::riccati::detail {
 
 namespace {
 
-// Below this many states the DARE's reversed pencil QZ, which needs no reordering, is faster
-// than the Cayley route's Schur form plus reordering (measured on dense problems: 0.9x its
-// time at n = 20..50, 1.05x at n = 60).
+// The automatic route's thresholds. The policy and the measurements behind each number are
+// recorded once, in docs/adr/0003-riccati-routes.md.
+// Below this many states the DARE's reversed pencil QZ, which needs no reordering, beats the
+// Cayley route's Schur form plus reordering.
 constexpr Eigen::Index kDareCayleyMinStates = 55;
 // From this many states on, the automatic route is the structure-preserving doubling when it
-// applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite): its
-// iteration takes 1/4.5 to 1/2.5 of the direct routes' subspace step at n = 20..100 (level-3
-// products and one LU a step, 5 to 14 steps). Below, every route costs well under a millisecond and the direct routes,
-// which classify each eigenvalue against its perturbation radius, stay.
+// applies (E = I, R well conditioned positive definite, Q - S R^-1 S' semidefinite). Below,
+// the direct routes, which classify each eigenvalue against its perturbation radius, stay.
 constexpr Eigen::Index kDoublingMinStates = 20;
 // ... and up to this many: a step costs about 15 n^3 flops against the direct routes' ~200 n^3
-// once, so a doubling that needs many steps loses at scale (CAREX 4.4, n = 421: 27 steps and
-// 4.0 s against the Hamiltonian Schur form's 2.8 s). Up to 200 the measured cases need 5 to
-// 14 steps (DAREX 4.1 at n = 200: 9).
+// once, so a doubling that needs many steps loses at scale.
 constexpr Eigen::Index kDoublingMaxStates = 200;
 // A doubling's answer is accepted at or below this normalized residual (the target
-// for every collection example); kAuto then runs the direct route instead.
+// for every collection example); above it, kAuto runs the direct route instead.
 constexpr double kDoublingAcceptedResidual = 1e-13;
 
 }  // namespace
@@ -159,8 +156,8 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
     attempt.result.fallback_from = from;
   };
   // A doubling's answer is kept only at the accuracy the direct routes reach: on
-  // ill-conditioned problems its X can stay above that even after refinement (the chain of
-  // 21 integrators, CAREX 4.1: 6e-11). A failed or less accurate doubling of the CARE hands
+  // ill-conditioned problems its X can stay above that even after refinement (CAREX 4.1 at
+  // n = 21; ADR 0003). A failed or less accurate doubling of the CARE hands
   // over to the Hamiltonian Schur form (its direct route when E = I and R is positive
   // definite, the doubling's domain), of the DARE to the pencil QZ below.
   if (method == RiccatiMethod::kDoubling && attempt.result.solved() &&

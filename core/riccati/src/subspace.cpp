@@ -306,9 +306,9 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
 
   // The DARE's pencil is factorized reversed, M - mu L with mu = 1/z: QZ deflates the
   // eigenvalues of smallest magnitude last, so for L - zM the stable half comes out at the
-  // bottom and DTGSEN must move all of it past the other (n^2 swaps, as long as the QZ
-  // itself at n = 100), while for M - mu L it comes out on top already. An eigenvalue z = 0
-  // (A singular) is mu = infinity there, beta = 0: stable, and handled below.
+  // bottom and DTGSEN must move all of it past the other (n^2 swaps; ADR 0003), while for
+  // M - mu L it comes out on top already. An eigenvalue z = 0 (A singular) is mu = infinity
+  // there, beta = 0: stable, and handled below.
   const bool reversed = discrete;
   GeneralizedSchur qz = reversed ? ComputeGeneralizedSchur(Mc, Lc, false, true)
                                  : ComputeGeneralizedSchur(Lc, Mc, false, true);

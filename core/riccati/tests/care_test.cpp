@@ -209,16 +209,16 @@ TEST(Care, NewtonRefinementImprovesAnIllConditionedSolution) {
   EXPECT_LT(refined.normalized_residual, 1e-3 * unrefined.normalized_residual);
   for (std::size_t k = 1; k < refined.residual_history.size(); ++k)
     EXPECT_LT(refined.residual_history[k], refined.residual_history[k - 1]);
-  // From 20 states kAuto tries the doubling first; here its X stays at 6e-11, above the 1e-13
-  // a doubling's answer must meet, and the Hamiltonian Schur form replaces it.
+  // kAuto tries the doubling first at this size (ADR 0003); here its X stays above the
+  // residual a doubling's answer must meet, and the Hamiltonian Schur form replaces it.
   EXPECT_TRUE(refined.fallback_used) << refined.method;
   EXPECT_EQ(refined.fallback_from, RiccatiMethod::kDoubling);
   EXPECT_EQ(refined.method_used, RiccatiMethod::kHamiltonianSchur);
 }
 
-// A dense CARE with uniform entries from std::mt19937 (whose sequence the standard fixes):
-// below 20 states the automatic route is the Hamiltonian Schur form, from 20 on the
-// Cayley-transformed doubling, verified to the same accuracy.
+// A dense CARE with uniform entries from std::mt19937 (whose sequence the standard fixes) on
+// either side of the doubling's lower threshold (docs/adr/0003-riccati-routes.md): the
+// automatic route is the one ADR 0003 records, verified to the same accuracy.
 TEST(Care, AutomaticRouteFollowsTheMeasuredCrossover) {
   for (const int n : {10, 19, 20, 40}) {
     const int m = std::max(2, n / 10);

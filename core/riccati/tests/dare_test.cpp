@@ -140,10 +140,8 @@ DenseDare MakeDenseDare(int n, int m, int uncontrollable = 0) {
   return d;
 }
 
-// Below 20 states the automatic route is the reversed pencil QZ; from 20 to 200 the doubling
-// where it applies; above 200, or where it does not apply (here R singular), the
-// Cayley-transformed Schur form from 55 states and the pencil QZ below. All verified to the
-// same accuracy.
+// The automatic route on either side of each threshold of docs/adr/0003-riccati-routes.md,
+// with R singular where the doubling must not apply. All verified to the same accuracy.
 TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossovers) {
   struct Case {
     int n;

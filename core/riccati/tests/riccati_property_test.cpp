@@ -160,7 +160,7 @@ TEST(DareProperty, ExtremeScalesOfEachCoefficientGiveTheClosedFormOnEveryRoute) 
           SolveDare(Scalar(k.a), Scalar(k.b), Scalar(k.q), Scalar(k.r), MatrixXd(), E, o);
       if (method == RiccatiMethod::kCayleySchur && !r.solved()) {
         // An explicit Cayley transform may be too ill conditioned at these scales (kAuto
-        // uses it from 55 states only): it must then refuse without a certified label.
+        // never uses it on a scalar equation): it must then refuse without a certified label.
         EXPECT_TRUE(r.status == RiccatiStatus::kNumericalFailure ||
                     r.status == RiccatiStatus::kNotFoundToAccuracy)
             << ToString(r.status) << ": " << r.message;

@@ -329,10 +329,11 @@ BenchmarkExample Group2(int number, const ExampleParameters& p) {
       const double c = r * (alpha + 1.0) * (alpha - 1.0) + b2;
       X(0, 0) = (c + std::sqrt(c * c + 4.0 * b2 * r)) / 2.0 / b2;
       e.exact_solution = X;
-      // The closed-loop margin is sqrt(5)/tau for D = K = 1, r = 1/4 (measured by
-      // DarexValidation.Example25MarginIsSqrtFiveOverTau). The symplectic eigenvalues 1 -+ margin
-      // are that close to a double (defective) eigenvalue at z = 1, whose rounding moves it by
-      // about sqrt(eps) = 1.5e-8: a margin below that (tau >= 1e9) is not resolvable.
+      // The closed-loop margin is sqrt(5)/tau to first order in 1/tau for D = K = 1, r = 1/4
+      // (the closed form and its check: DarexValidation.Example25MarginIsSqrtFiveOverTau). The
+      // symplectic eigenvalues 1 -+ margin are that close to a double (defective) eigenvalue at
+      // z = 1, whose rounding moves it by about sqrt(eps) = 1.5e-8: a margin below that
+      // (tau >= 1e9) is not resolvable.
       if (D == 1.0 && K == 1.0 && r == 0.25 && tau >= 1e9) {
         e.expected = ExpectedOutcome::kBeyondDoublePrecision;
         e.expectation = "closed-loop margin sqrt(5)/tau = " +

@@ -43,13 +43,26 @@ TEST(DarexValidation, Example14IsSolvedWithTheCorrectedEntry) {
   EXPECT_NEAR((*r.solution)(1, 1), 1e3, 1e-11);
 }
 
+// DAREX 2.5 with D = K = 1, r = 1/4: G(z) = beta / ((z - alpha) z^3), alpha = 1 - 1/tau,
+// beta = 1/tau, and the closed-loop poles other than 0 are the stable roots of the return
+// difference r + G(1/z) G(z) = 0, i.e. z + 1/z = 2 + 5 / (tau (tau - 1)). The margin d = 1 - z
+// solves d^2 / (1 - d) = c with c = 5 / (tau (tau - 1)): d = 2c / (c + sqrt(c^2 + 4c)), which is
+// sqrt(5)/tau (1 - (sqrt(5) - 1) / (2 tau) + O(1/tau^2)).
+double Example25Margin(double tau) {
+  const double c = 5.0 / (tau * (tau - 1.0));
+  return 2.0 * c / (c + std::sqrt(c * c + 4.0 * c));
+}
+
 TEST(DarexValidation, Example25MarginIsSqrtFiveOverTau) {
-  // Measured where the pencil QZ resolves it; the expectation for tau = 1e10 (margin 2.2e-10,
-  // below the sqrt(eps) spread of the pencil's eigenvalue pair at z = 1) rests on it.
+  for (double tau : {1e4, 1e6, 1e8, 1e10})
+    EXPECT_NEAR(Example25Margin(tau) * tau / std::sqrt(5.0), 1.0, 0.62 / tau) << tau;
+  // Where the pencil QZ resolves it (tau <= 1e8; at tau >= 1e9 the margin is below the sqrt(eps)
+  // spread of the pencil's nearly defective pair at z = 1 and the example expects a refusal).
+  // The tolerances are 5 times the largest error measured (docs/adr/0003-riccati-routes.md).
   for (double tau : {1e4, 1e6, 1e8}) {
     const BenchmarkRun run = RunBenchmarkExample(MakeDarex(2, 5, {{tau, 1.0, 1.0, 0.25}, 0}));
     ASSERT_TRUE(run.result.solved()) << tau;
-    EXPECT_NEAR(run.result.stability_margin * tau / std::sqrt(5.0), 1.0, 1e-3) << tau;
+    EXPECT_NEAR(run.result.stability_margin / Example25Margin(tau), 1.0, 1e-9) << tau;
   }
   // The doubling never separates that pair, and its closed loop (verified by the solver's
   // residual and eigenvalues) has the margin of the closed form at every tau, 1e10 included.
@@ -60,7 +73,7 @@ TEST(DarexValidation, Example25MarginIsSqrtFiveOverTau) {
         RunBenchmarkExample(MakeDarex(2, 5, {{tau, 1.0, 1.0, 0.25}, 0}), doubling);
     ASSERT_TRUE(run.result.solved()) << tau << ": " << run.result.message;
     EXPECT_LE(run.result.normalized_residual, 1e-13) << tau;
-    EXPECT_NEAR(run.result.stability_margin * tau / std::sqrt(5.0), 1.0, 1e-3) << tau;
+    EXPECT_NEAR(run.result.stability_margin / Example25Margin(tau), 1.0, 5e-8) << tau;
   }
 }
 

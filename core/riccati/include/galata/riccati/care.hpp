@@ -5,11 +5,11 @@
 // Method: ordered Schur form of the Hamiltonian matrix, or QZ of the extended (2n+m) pencil
 // compressed to 2n without forming R^-1 (Arnold & Laub, Proc. IEEE 72, 1984; Van Dooren,
 // SIAM J. Sci. Stat. Comput. 2, 1981), then Newton refinement (Kleinman, IEEE TAC 13, 1968,
-// with the exact line search of Benner & Byers, IEEE TAC 43, 1998). From 20 to 200 states kAuto
-// first tries the structure-preserving doubling of the Hamiltonian's Cayley transform (Chu,
-// Fan & Lin, Linear Algebra Appl. 396, 2005; RiccatiMethod::kDoubling) and keeps its answer
-// only at a normalized residual of 1e-13 or less. The answer is accepted only after its
-// residual and the closed-loop eigenvalues are checked.
+// with the exact line search of Benner & Byers, IEEE TAC 43, 1998), or the structure-preserving
+// doubling of the Hamiltonian's Cayley transform (Chu, Fan & Lin, Linear Algebra Appl. 396,
+// 2005; RiccatiMethod::kDoubling). RiccatiMethod::kAuto chooses the route and its fallbacks as
+// docs/adr/0003-riccati-routes.md records. The answer is accepted only after its residual and
+// the closed-loop eigenvalues are checked.
 #include <Eigen/Core>
 
 #include "galata/riccati/options.hpp"

@@ -4,10 +4,10 @@
 // with the pencil (A - BK, E) stable (inside the unit circle), K = (R + B'XB)^-1 (B'XA + S').
 // R may be singular as long as R + B'XB is not. Method: QZ of the extended symplectic pencil
 // compressed to 2n (Van Dooren, SIAM J. Sci. Stat. Comput. 2, 1981) or the Schur form of its
-// Cayley transform, then Newton refinement (Hewer, IEEE TAC 16, 1971). From 20 to 200 states kAuto
-// first tries the structure-preserving doubling (Chu, Fan, Lin & Wang, Int. J. Control 77,
-// 2004; RiccatiMethod::kDoubling) when R is positive definite. Accepted only after the
-// residual and stability checks.
+// Cayley transform, then Newton refinement (Hewer, IEEE TAC 16, 1971), or the structure-preserving
+// doubling (Chu, Fan, Lin & Wang, Int. J. Control 77, 2004; RiccatiMethod::kDoubling).
+// RiccatiMethod::kAuto chooses the route and its fallbacks as docs/adr/0003-riccati-routes.md
+// records. Accepted only after the residual and stability checks.
 #include <Eigen/Core>
 
 #include "galata/riccati/options.hpp"

@@ -5,19 +5,15 @@
 namespace galata::riccati {
 
 enum class RiccatiMethod {
-  // For 20 <= n <= 200, the doubling when it applies (below); otherwise (and after a doubling
-  // that refuses or stays above a normalized residual of 1e-13): CARE, Hamiltonian Schur when
-  // E = I and R is well conditioned; DARE, the Cayley-transformed Schur form when E = I and
-  // n >= 55 (below that, QZ of the reversed pencil, whose stable half needs no reordering, is
-  // faster). Any answer is verified, and when it fails (or the route refuses) the pencil QZ
-  // is run and reported instead. Otherwise the pencil QZ.
+  // The route by equation, size and structure, with fallbacks: any answer is verified, and
+  // when it fails (or the route refuses) the next route of the chain runs and is reported
+  // instead, the pencil QZ last. Thresholds and chains: docs/adr/0003-riccati-routes.md.
   kAuto,
   kHamiltonianSchur,  // ordered real Schur form of the 2n Hamiltonian matrix (CARE, E = I only)
   kCayleySchur,       // DARE only: ordered real Schur form of the Cayley transform
                       // (L + M)^-1 (L - M) of the compressed pencil (unit circle -> axis);
-                      // faster than QZ on dense problems from n = 55 on (1.2x at n = 100),
-                      // slower below; unreliable on strongly
-                      // non-normal ones (its boundary test then refuses and kAuto falls back)
+                      // unreliable on strongly non-normal problems (its boundary test then
+                      // refuses and kAuto falls back)
   kExtendedPencil,    // QZ of the (2n+m) extended pencil compressed to 2n (never forms R^-1)
   kDoubling,          // E = I: the structure-preserving doubling algorithm on the symplectic
                       // pencil in standard form (DARE: Chu, Fan, Lin & Wang 2004; CARE: of the
