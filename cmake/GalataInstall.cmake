@@ -2,26 +2,19 @@
 # so that design studies can `find_package(galata)`.
 include(CMakePackageConfigHelpers)
 
-set(galata_install_targets galata_core galata_models galata_problems galata_solvers
-    galata_solver_newton galata_solver_ceres galata_solver_ipopt galata_dispatch galata_analyses galata_validation)
-foreach(lib galata_robustness galata_riccati galata_solver_nlopt galata_riccati_collections)
-  if(TARGET ${lib})
-    list(APPEND galata_install_targets ${lib})
-  endif()
-endforeach()
-
-install(TARGETS ${galata_install_targets} galata_options
+install(TARGETS galata_core galata_robustness galata_riccati galata_models galata_problems
+                galata_solvers galata_solver_newton galata_solver_ceres galata_solver_ipopt
+                galata_solver_nlopt galata_dispatch galata_analyses galata_validation
+                galata_riccati_collections galata_options
   EXPORT galataTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS galata galata-trim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-foreach(dir core/include models/include problems/include solvers/include analyses/include validation/include
-            core/robustness/include core/riccati/include validation/riccati/include solvers/nlopt/include)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}")
-    install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  endif()
+foreach(dir core/include models/include problems/include solvers/include solvers/dispatch/include analyses/include
+            validation/include core/robustness/include core/riccati/include validation/riccati/include)
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES "${PROJECT_SOURCE_DIR}/models/nt33a/nt33a-fc1.yaml" "${PROJECT_SOURCE_DIR}/models/nt33a/PROVENANCE.md"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/galata/models/nt33a)
