@@ -19,3 +19,4 @@ target_link_libraries(galata_analyses PUBLIC galata::dispatch galata::robustness
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+add_subdirectory(reporting)

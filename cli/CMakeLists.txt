@@ -16,7 +16,7 @@ add_library(galata_cli STATIC
 add_dependencies(galata_cli galata_version_info)
 target_include_directories(galata_cli PUBLIC src)
 target_link_libraries(galata_cli
-  PUBLIC galata::validation galata::analyses galata::robustness galata::riccati galata::riccati_collections
+  PUBLIC galata::validation galata::analyses galata::reporting galata::robustness galata::riccati galata::riccati_collections
          CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE galata::options)
 

@@ -61,7 +61,7 @@ FlightConditionAnalysis AnalyseFlightCondition(const AircraftModel& model, const
   r.trim = Trim(model, condition, options.solver, options.solver_options);
   if (!r.trim.trimmed()) {
     r.status = PointStatus::kNotTrimmed;
-    r.message = "did not trim with " + options.solver + ": " + ToString(r.trim.solve.status) + ": " + r.trim.solve.message;
+    r.message = "did not trim with " + std::string(ToString(options.solver)) + ": " + ToString(r.trim.solve.status) + ": " + r.trim.solve.message;
     return r;
   }
   const Eigen::VectorXd x = FlightStateAt(*r.trim.point), u = FlightInputsAt(*r.trim.point);

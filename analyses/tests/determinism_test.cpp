@@ -12,7 +12,7 @@ namespace {
 
 TEST(Determinism, TrimAndLinearisationAreBitIdenticalAcrossRepeats) {
   const AircraftModel m = LoadAircraftModel(galata::testing::SourcePath("models/nt33a/nt33a-fc1.yaml"));
-  for (const auto& solver : SolverNames()) {
+  for (SolverId solver : EquationSolvers()) {
     const TrimProblem p = TrimProblem::Make(m, Manoeuvre::kTurnByBank, 0.0, 70.0, 0.0, 0.3);
     const TrimResult a = Trim(m, p, solver), b = Trim(m, p, solver);
     ASSERT_TRUE(a.trimmed() && b.trimmed()) << solver;

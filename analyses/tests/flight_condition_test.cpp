@@ -29,7 +29,7 @@ TEST(PointPipeline, EveryStepEqualsTheStepChainedByHand) {
   const FlightConditionAnalysis r = AnalyseFlightCondition(Nt33a(), Level(), o);
   ASSERT_TRUE(r.ok()) << r.message;
 
-  const TrimResult t = Trim(Nt33a(), Level(), "ceres");
+  const TrimResult t = Trim(Nt33a(), Level(), SolverId::kCeres);
   ASSERT_TRUE(t.trimmed());
   EXPECT_EQ(r.trim.point->z, t.point->z);
   const Linearization lin = Linearize(Nt33a(), FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);

@@ -72,7 +72,7 @@ TEST(PointPipelineThreads, EightThreadsTwoHundredTimesGiveTheSerialBits) {
       TrimProblem::Make(model, Manoeuvre::kTurnByBank, fc.altitude_m, fc.airspeed_m_s, 0.0, 0.3),
       TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, 1.2 * fc.airspeed_m_s, 0.05)};
   std::vector<PointAnalysisOptions> options;
-  for (const auto& solver : SolverNames()) {
+  for (SolverId solver : EquationSolvers()) {
     PointAnalysisOptions o;
     o.solver = solver;
     o.cross_check = true;

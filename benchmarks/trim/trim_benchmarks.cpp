@@ -21,10 +21,9 @@ const AircraftModel& Nt33a() {
   return m;
 }
 
-const std::vector<std::string> kSolvers = {"newton", "ceres", "ipopt"};
 
 void BM_Trim(benchmark::State& state) {
-  const std::string solver = kSolvers[state.range(0)];
+  const SolverId solver = EquationSolvers()[state.range(0)];
   const auto& m = Nt33a();
   const TrimProblem p = TrimProblem::Make(m, Manoeuvre::kStraight, 0.0, m.flight_condition.airspeed_m_s, 0.0);
   int iterations = 0;
@@ -34,7 +33,7 @@ void BM_Trim(benchmark::State& state) {
     iterations = t.solve.iterations;
     benchmark::DoNotOptimize(t);
   }
-  state.SetLabel(solver);
+  state.SetLabel(ToString(solver));
   state.counters["solver_iterations"] = iterations;
 }
 BENCHMARK(BM_Trim)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
@@ -78,7 +77,7 @@ std::vector<TrimProblem> RandomStarts() {
 }
 
 void BM_TrimRobustness(benchmark::State& state) {
-  const std::string solver = kSolvers[state.range(0)];
+  const SolverId solver = EquationSolvers()[state.range(0)];
   const std::vector<TrimProblem> starts = RandomStarts();
   int successes = 0;
   long iterations = 0;
@@ -95,7 +94,7 @@ void BM_TrimRobustness(benchmark::State& state) {
     }
   }
   const double n = static_cast<double>(starts.size());
-  state.SetLabel(solver + ", " + std::to_string(starts.size()) + " starts");
+  state.SetLabel(std::string(ToString(solver)) + ", " + std::to_string(starts.size()) + " starts");
   state.counters["success_rate"] = successes / n;
   state.counters["mean_iterations"] = static_cast<double>(iterations) / n;
   state.counters["us_per_trim"] = 1e6 * seconds / n;
@@ -108,7 +107,7 @@ struct Point {
 const Point& TrimmedPoint() {
   static const Point p = [] {
     const auto& m = Nt33a();
-    const TrimResult t = Trim(m, TrimProblem::Make(m, Manoeuvre::kStraight, 0.0, m.flight_condition.airspeed_m_s, 0.0), "newton");
+    const TrimResult t = Trim(m, TrimProblem::Make(m, Manoeuvre::kStraight, 0.0, m.flight_condition.airspeed_m_s, 0.0), SolverId::kNewton);
     return Point{FlightStateAt(*t.point), FlightInputsAt(*t.point)};
   }();
   return p;

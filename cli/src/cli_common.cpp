@@ -149,9 +149,6 @@ std::string Num(double v, int significant) {
   return buf;
 }
 
-nlohmann::json JsonNumber(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  return v;
-}
+reporting::JsonOptions JsonWriting() { return {.include_timing = !Globals().omit_timing}; }
 
 }  // namespace galata::cli

@@ -10,6 +10,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "galata/reporting/json.hpp"
+
 namespace galata::cli {
 
 inline constexpr int kExitSuccess = 0;
@@ -58,7 +60,9 @@ int Run(CLI::App& app, int argc, char** argv, const std::vector<Command>& comman
 void PrintKeyValues(std::ostream& os, const std::vector<std::pair<std::string, std::string>>& rows);
 // A number for a table: its significant digits, "inf", or "n/a" for a value not computed.
 std::string Num(double v, int significant = 10);
-nlohmann::json JsonNumber(double v);  // null for NaN/Inf (JSON has no infinity)
+using reporting::JsonNumber;
+// The JSON writers' options under the global flags (--omit-timing).
+reporting::JsonOptions JsonWriting();
 
 // CSV (RFC 4180): one row, quoting a field that holds a comma, a quote or a line break;
 // numbers at 17 digits, empty for a value not computed.

@@ -1,5 +1,7 @@
 // Trim, linearise and modes of an aircraft model.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 
@@ -9,7 +11,9 @@
 #include "galata/analyses/aircraft_modes.hpp"
 #include "galata/models/model_file.hpp"
 #include "galata/analyses/linearize.hpp"
+#include "galata/analyses/flight_condition.hpp"
 #include "galata/analyses/loops.hpp"
+#include "galata/reporting/json.hpp"
 #include "galata/analyses/trim.hpp"
 
 namespace galata::cli {
@@ -28,7 +32,7 @@ struct FlightOptions {
 
 void AddFlightOptions(CLI::App* app, FlightOptions& o) {
   app->add_option("--model", o.model, "Aircraft model file (YAML)")->required();
-  app->add_option("--solver", o.solver, "Trim solver")->check(CLI::IsMember(SolverNames()))->capture_default_str();
+  app->add_option("--solver", o.solver, "Trim solver")->check(CLI::IsMember(SolverNames(EquationSolvers())))->capture_default_str();
   app->add_option("--altitude-m", o.altitude_m, "Geometric altitude, m (default: the model's flight condition)");
   auto* v = app->add_option("--airspeed-m-s", o.airspeed_m_s, "True airspeed, m/s");
   auto* m = app->add_option("--mach", o.mach, "Mach number (instead of --airspeed-m-s)");
@@ -84,50 +88,6 @@ TrimProblem MakeProblem(const AircraftModel& model, const FlightOptions& o) {
   return p;
 }
 
-nlohmann::json TrimJson(const TrimResult& t) {
-  const SolveResult& s = t.solve;
-  nlohmann::json j;
-  j["solver"] = s.solver;
-  j["status"] = ToString(s.status);
-  j["converged"] = t.trimmed();
-  j["native_status"] = s.native_status;
-  j["message"] = s.message;
-  j["method"] = s.method;
-  j["iterations"] = s.iterations;
-  j["evaluations"] = s.evaluations;
-  j["residual_norm"] = JsonNumber(s.residual_norm);
-  j["tolerance"] = s.tolerance;
-  if (!Globals().omit_timing) j["wall_time_s"] = s.wall_time_s;
-  j["manoeuvre"] = ToString(t.problem.manoeuvre);
-  j["altitude_m"] = t.problem.altitude_m;
-  j["airspeed_m_s"] = t.problem.airspeed_m_s;
-  nlohmann::json eq;
-  for (std::size_t i = 0; i < t.equation_names.size(); ++i) eq[t.equation_names[i]] = JsonNumber(t.equation_values(i));
-  j["equations"] = eq;
-  if (t.point) {
-    const TrimPoint& p = *t.point;
-    j["alpha_rad"] = p.alpha_rad();
-    j["beta_rad"] = p.beta_rad();
-    j["theta_rad"] = p.pitch_rad();
-    j["phi_rad"] = p.roll_rad();
-    j["turn_rate_rad_s"] = p.z[static_cast<int>(TrimVariable::kTurnRate)];
-    j["flight_path_angle_rad"] = p.flight_path_angle_rad;
-    j["mach"] = p.mach;
-    j["dynamic_pressure_pa"] = p.dynamic_pressure_Pa;
-    j["controls"] = {{"elevator_rad", p.controls.elevator_rad}, {"aileron_rad", p.controls.aileron_rad},
-                     {"rudder_rad", p.controls.rudder_rad}, {"thrust_n", p.controls.thrust_N}};
-  } else {
-    for (const char* k : {"alpha_rad", "beta_rad", "theta_rad", "phi_rad", "mach", "dynamic_pressure_pa"}) j[k] = nullptr;
-    j["controls"] = nullptr;
-    // The last iterate is diagnostics, not a trim, and is labelled as such.
-    nlohmann::json last;
-    for (int i = 0; i < s.last_iterate.size() && i < static_cast<int>(t.variable_names.size()); ++i)
-      last[t.variable_names[i]] = JsonNumber(s.last_iterate(i));
-    j["last_iterate_not_a_trim"] = last;
-  }
-  return j;
-}
-
 void PrintTrimTable(std::ostream& out, const TrimResult& t) {
   const SolveResult& s = t.solve;
   std::vector<std::pair<std::string, std::string>> rows = {
@@ -164,7 +124,7 @@ void PrintTrimTable(std::ostream& out, const TrimResult& t) {
 
 TrimResult RunTrim(const FlightOptions& o, AircraftModel& model) {
   model = LoadAircraftModel(o.model);
-  return Trim(model, MakeProblem(model, o), o.solver);
+  return Trim(model, MakeProblem(model, o), ParseSolverId(o.solver));
 }
 
 // For commands that need a trimmed point: a failed trim is a computation failure.
@@ -173,16 +133,6 @@ TrimPoint RequireTrim(const FlightOptions& o, AircraftModel& model) {
   if (!t.trimmed())
     throw std::runtime_error("the model did not trim with " + o.solver + ": " + ToString(t.solve.status) + ": " + t.solve.message);
   return *t.point;
-}
-
-nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int k = 0; k < m.cols(); ++k) row.push_back(JsonNumber(m(i, k)));
-    j.push_back(row);
-  }
-  return j;
 }
 
 void PrintMatrix(std::ostream& out, const std::string& title, const Eigen::MatrixXd& m,
@@ -234,14 +184,9 @@ Command AttachLinearize(CLI::App& parent) {
                            {"function_evaluations", fd->function_evaluations}};
               }
               if (fd && ad) {
-                const LinearizationComparison c = CompareLinearizations(*fd, *ad);
-                j["comparison"] = {{"max_abs_difference", c.max_abs_difference},
-                                   {"max_rel_difference", c.max_rel_difference},
-                                   {"max_ratio_to_fd_estimate", JsonNumber(c.max_ratio_to_estimate)},
-                                   {"within_fd_estimate", c.within_estimate},
-                                   {"worst_entry", c.worst_entry}};
+                j["comparison"] = reporting::ToJson(CompareLinearizations(*fd, *ad));
               }
-              out << j.dump(2) << "\n";
+              out << reporting::Document(j) << "\n";
             } else {
               out << "linearisation about the trim (" << primary.method << ")\n";
               PrintMatrix(out, "A", primary.A, FlightStateNames(), FlightStateNames());
@@ -256,22 +201,6 @@ Command AttachLinearize(CLI::App& parent) {
             }
             return kExitSuccess;
           }};
-}
-
-nlohmann::json ModeJson(const Mode& m, const std::vector<std::string>& states) {
-  nlohmann::json p;
-  for (std::size_t i = 0; i < states.size(); ++i) p[states[i]] = m.participation(static_cast<int>(i));
-  return {{"label", m.label},
-          {"eigenvalue", {{"re", m.eigenvalue.real()}, {"im", m.eigenvalue.imag()}}},
-          {"oscillatory", m.oscillatory},
-          {"stable", m.stable},
-          {"damping_ratio", m.damping_ratio},
-          {"natural_frequency_rad_s", m.natural_frequency_rad_s},
-          {"period_s", JsonNumber(m.period_s)},
-          {"time_constant_s", JsonNumber(m.time_constant_s)},
-          {m.stable ? "time_to_half_s" : "time_to_double_s", JsonNumber(m.time_to_half_or_double_s)},
-          {"label_score", m.label_score},
-          {"participation", p}};
 }
 
 // The loop a --write-system writes, with the CLI's names for the channel lists in errors.
@@ -325,11 +254,11 @@ Command AttachModes(CLI::App& parent) {
             if (ParseFormat(*format) == Format::kJson) {
               nlohmann::json j;
               j["longitudinal"] = nlohmann::json::array();
-              for (const auto& m : lon_modes) j["longitudinal"].push_back(ModeJson(m, lon.states));
+              for (const auto& m : lon_modes) j["longitudinal"].push_back(reporting::ToJson(m, lon.states));
               j["lateral"] = nlohmann::json::array();
-              for (const auto& m : lat_modes) j["lateral"].push_back(ModeJson(m, lat.states));
+              for (const auto& m : lat_modes) j["lateral"].push_back(reporting::ToJson(m, lat.states));
               if (!write->empty()) j["system_file"] = *write;
-              out << j.dump(2) << "\n";
+              out << reporting::Document(j) << "\n";
             } else {
               out << "modes of " << model.name << " (trim by " << o->solver << ", linearised by autodiff)\n";
               out << "  label            eigenvalue                 zeta      wn_rad_s   period_s  t_half/double_s  score\n";
@@ -349,6 +278,132 @@ Command AttachModes(CLI::App& parent) {
           }};
 }
 
+// "NAME:AXIS:INPUTS:OUTPUTS:GAIN[:FEEDBACK]", the lists comma-separated.
+LoopDeclaration ParseLoop(const std::string& text) {
+  std::vector<std::string> f;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i)
+    if (i == text.size() || text[i] == ':') {
+      f.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  auto fail = [&](const std::string& what) {
+    throw UsageError("--loop '" + text + "': " + what + " (expected NAME:AXIS:INPUTS:OUTPUTS:GAIN[:negative|positive])");
+  };
+  if (f.size() < 5 || f.size() > 6) fail("needs five or six fields separated by ':'");
+  if (f[0].empty()) fail("the name is empty");
+  auto list = [&](const std::string& s, const char* what) {
+    std::vector<std::string> names;
+    std::size_t b = 0;
+    for (std::size_t i = 0; i <= s.size(); ++i)
+      if (i == s.size() || s[i] == ',') {
+        if (i == b) fail(std::string("an empty name among the ") + what);
+        names.push_back(s.substr(b, i - b));
+        b = i + 1;
+      }
+    return names;
+  };
+  LoopDeclaration d;
+  d.loop.name = f[0];
+  try {
+    d.axis = ParsePlantAxis(f[1]);
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  d.loop.inputs = list(f[2], "inputs");
+  d.loop.outputs = list(f[3], "outputs");
+  char* end = nullptr;
+  d.loop.gain = std::strtod(f[4].c_str(), &end);
+  if (f[4].empty() || *end != '\0' || !std::isfinite(d.loop.gain)) fail("the gain '" + f[4] + "' is not a finite number");
+  if (f.size() == 6) {
+    if (f[5] == "positive") d.loop.feedback = FeedbackSign::kPositive;
+    else if (f[5] != "negative") fail("the feedback '" + f[5] + "' is neither negative nor positive");
+  }
+  return d;
+}
+
+void PrintPointTable(std::ostream& out, const AircraftModel& model, const FlightConditionAnalysis& r) {
+  out << "point analysis of " << model.name << ": " << ToString(r.status) << (r.message.empty() ? "" : ": " + r.message) << "\n\n";
+  PrintTrimTable(out, r.trim);
+  if (!r.ok()) return;
+  out << "\nlinearised by " << r.linearization->method;
+  if (r.cross_check)
+    out << "; cross-check " << r.cross_check_linearization->method << ": worst " << Num(r.cross_check->max_ratio_to_estimate, 3)
+        << " x the FD error estimate at " << r.cross_check->worst_entry << " -> "
+        << (r.cross_check->within_estimate ? "agree within the estimate" : "DISAGREE beyond the estimate");
+  out << "\n  label            eigenvalue                 zeta      wn_rad_s\n";
+  for (const auto* group : {&r.longitudinal_modes, &r.lateral_modes})
+    for (const Mode& m : *group) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-16s %+10.6f %+10.6fj  %9.5f  %9.5f\n", m.label.c_str(), m.eigenvalue.real(),
+                    m.eigenvalue.imag(), m.damping_ratio, m.natural_frequency_rad_s);
+      out << line;
+    }
+  for (const LoopAnalysis& a : r.loops) {
+    const LoopSpec& l = a.declaration.loop;
+    out << "\nloop " << l.name << " (" << ToString(a.declaration.axis) << ", " << a.loop.num_outputs() << "x"
+        << a.loop.num_inputs() << ", gain " << Num(l.gain, 6) << ", " << ToString(l.feedback) << " feedback)\n";
+    std::vector<std::pair<std::string, std::string>> rows;
+    if (a.margins) {
+      const auto& m = *a.margins;
+      rows.push_back({"margins", std::string(ToString(m.status)) + "; gain margin " + Num(m.gain_margin, 6) + ", phase margin " +
+                                     Num(m.phase_margin_deg, 6) + " deg at " + Num(m.phase_margin_frequency_rad_s, 6) +
+                                     " rad/s, delay margin " + Num(m.delay_margin_s, 6) + " s"});
+    }
+    for (std::size_t k = 0; k < a.disk_margins.size(); ++k) {
+      const auto& d = a.disk_margins[k];
+      rows.push_back({a.disk_margins.size() > 1 ? "disk margin " + a.loop.inputs[k] : "disk margin",
+                      std::string(ToString(d.status)) + "; alpha " + Num(d.alpha, 6) + ", gain [" + Num(d.gain_min, 6) + ", " +
+                          Num(d.gain_max, 6) + "], phase +/- " + Num(d.phase_margin_deg, 6) + " deg at " +
+                          Num(d.frequency_rad_s, 6) + " rad/s"});
+    }
+    if (a.sensitivity)
+      rows.push_back({"sensitivity", std::string(ToString(a.sensitivity->status)) + "; M_S " + Num(a.sensitivity->ms, 8) +
+                                         ", M_T " + Num(a.sensitivity->mt, 8)});
+    if (a.hinf_norm)
+      rows.push_back({"||L||_inf", std::string(ToString(a.hinf_norm->status)) + "; " + Num(a.hinf_norm->norm, 8) + " at " +
+                                       Num(a.hinf_norm->frequency_rad_s, 6) + " rad/s (" + a.hinf_norm->method + ")"});
+    for (const auto& n : a.notes) rows.push_back({"note", n});
+    PrintKeyValues(out, rows);
+  }
+}
+
+Command AttachAnalyse(CLI::App& parent) {
+  auto* app = parent.add_subcommand(
+      "analyse", "The point pipeline: trim, linearise, modes and, for each --loop, margins, disk margins, M_S, M_T, ||L||_inf");
+  auto o = std::make_shared<FlightOptions>();
+  auto loops = std::make_shared<std::vector<std::string>>();
+  auto method = std::make_shared<std::string>("autodiff");
+  auto cross_check = std::make_shared<bool>(false);
+  auto format = std::make_shared<std::string>();
+  AddFlightOptions(app, *o);
+  app->add_option("--loop", *loops,
+                  "A loop NAME:AXIS:INPUTS:OUTPUTS:GAIN[:negative|positive], AXIS longitudinal, lateral or full, lists "
+                  "comma-separated (repeatable)");
+  app->add_option("--linearization", *method, "Linearisation method")->check(CLI::IsMember({"fd", "autodiff"}))->capture_default_str();
+  app->add_flag("--cross-check", *cross_check, "Also linearise the other way and compare");
+  AddFormatOption(app, *format, {"table", "json"}, "table");
+  return {app, [=](std::ostream& out) {
+            PointAnalysisOptions options;
+            options.solver = ParseSolverId(o->solver);
+            options.linearization = *method == "fd" ? LinearizationMethod::kCentralDifference : LinearizationMethod::kAutodiff;
+            options.cross_check = *cross_check;
+            for (const auto& l : *loops) options.loops.push_back(ParseLoop(l));
+            const AircraftModel model = LoadAircraftModel(o->model);
+            const TrimProblem problem = MakeProblem(model, *o);
+            FlightConditionAnalysis r;
+            try {
+              r = AnalyseFlightCondition(model, problem, options);
+            } catch (const UnknownChannel& e) {
+              throw UsageError(std::string("--loop: ") + e.what());
+            }
+            if (ParseFormat(*format) == Format::kJson) out << reporting::Document(reporting::ToJson(r, JsonWriting())) << "\n";
+            else PrintPointTable(out, model, r);
+            if (!r.ok()) return ComputationFailed("analyse: " + std::string(ToString(r.status)) + ": " + r.message);
+            return kExitSuccess;
+          }};
+}
+
 }  // namespace
 
 Command AttachTrim(CLI::App& parent, bool as_subcommand) {
@@ -360,7 +415,7 @@ Command AttachTrim(CLI::App& parent, bool as_subcommand) {
   return {app, [o, format](std::ostream& out) {
             AircraftModel model;
             const TrimResult t = RunTrim(*o, model);
-            if (ParseFormat(*format) == Format::kJson) out << TrimJson(t).dump(2) << "\n";
+            if (ParseFormat(*format) == Format::kJson) out << reporting::Document(reporting::ToJson(t, JsonWriting())) << "\n";
             else PrintTrimTable(out, t);
             if (!t.trimmed())
               return ComputationFailed("did not trim: " + std::string(ToString(t.solve.status)) + " (" + t.solve.native_status +
@@ -376,6 +431,11 @@ std::vector<Capability> FlightCapabilities() {
       {"linearize", "linearisation by central differences (Richardson) and by autodiff, cross-checked",
        CapabilityState::kValidated, {"nt33a.lateral_derivatives", "nt33a.longitudinal_derivatives", "linearize.cross_check"},
        AttachLinearize},
+      {"analyse", "the point pipeline: trim, linearisation, modes and the robustness of each declared loop, in one record",
+       CapabilityState::kValidated,
+       {"nt33a.trim", "linearize.cross_check", "nt33a.chain_modes", "robustness.margins.closed_form",
+        "robustness.diskmargin.seiler2020", "robustness.sensitivity.bounds", "robustness.hinf.exact"},
+       AttachAnalyse},
       {"modes", "modal analysis labelled by participation; writes system files", CapabilityState::kValidated,
        {"nt33a.chain_modes", "nt33a.hand_assembled_modes", "modes.classification"}, AttachModes},
   };

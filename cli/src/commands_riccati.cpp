@@ -8,47 +8,17 @@
 #include "galata/riccati/dare.hpp"
 #include "galata/riccati/lqr.hpp"
 #include "galata/riccati_collections/benchmark_report.hpp"
+#include "galata/reporting/json.hpp"
 
 namespace galata::cli {
 
 namespace {
-
-nlohmann::json Matrix(const Eigen::MatrixXd& m) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int k = 0; k < m.cols(); ++k) row.push_back(JsonNumber(m(i, k)));
-    j.push_back(row);
-  }
-  return j;
-}
-
-nlohmann::json Eigenvalues(const Eigen::VectorXcd& v) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i) j.push_back({{"re", v(i).real()}, {"im", v(i).imag()}});
-  return j;
-}
 
 riccati::RiccatiResult SolveProblem(const RiccatiProblemFile& p) {
   // Absent S and E stay empty (zero and identity): an explicit E = I would make every solve a
   // descriptor problem and rule out the faster routes.
   return p.discrete ? riccati::SolveDare(p.A, p.B, p.Q, p.R, p.S, p.E)
                     : riccati::SolveCare(p.A, p.B, p.Q, p.R, p.S, p.E);
-}
-
-nlohmann::json Evidence(const riccati::RiccatiResult& r) {
-  nlohmann::json j;
-  j["status"] = riccati::ToString(r.status);
-  j["solved"] = r.solved();
-  j["message"] = r.message;
-  j["normalized_residual"] = JsonNumber(r.normalized_residual);
-  j["residual_tolerance"] = r.residual_tolerance;
-  j["condition_estimate"] = JsonNumber(r.condition_estimate);
-  j["closed_loop_eigenvalues"] = Eigenvalues(r.closed_loop_eigenvalues);
-  j["method"] = r.method;
-  j["iterations"] = r.refinement_iterations;
-  if (!Globals().omit_timing) j["wall_time_s"] = r.wall_time_s;
-  return j;
 }
 
 void PrintEvidence(std::ostream& out, const riccati::RiccatiResult& r) {
@@ -81,10 +51,10 @@ Command AttachRiccati(CLI::App& parent) {
             const RiccatiProblemFile p = LoadRiccatiProblemFile(*path);
             const riccati::RiccatiResult r = SolveProblem(p);
             if (ParseFormat(*format) == Format::kJson) {
-              nlohmann::json j = Evidence(r);
+              nlohmann::json j = reporting::ToJson(r, JsonWriting());
               j["type"] = p.discrete ? "discrete" : "continuous";
-              j["X"] = r.solution ? Matrix(*r.solution) : nlohmann::json(nullptr);
-              out << j.dump(2) << "\n";
+              j["X"] = r.solution ? reporting::MatrixJson(*r.solution) : nlohmann::json(nullptr);
+              out << reporting::Document(j) << "\n";
             } else {
               PrintEvidence(out, r);
               if (r.solution) PrintMatrix(out, "X", *r.solution);
@@ -109,12 +79,12 @@ Command AttachLqr(CLI::App& parent) {
                                "the LQR command takes no descriptor matrix; solve the descriptor equation with galata riccati");
             const riccati::LqrResult r = p.discrete ? riccati::DLqr(p.A, p.B, p.Q, p.R, p.S) : riccati::Lqr(p.A, p.B, p.Q, p.R, p.S);
             if (ParseFormat(*format) == Format::kJson) {
-              nlohmann::json j = Evidence(r.riccati);
+              nlohmann::json j = reporting::ToJson(r.riccati, JsonWriting());
               j["type"] = p.discrete ? "discrete" : "continuous";
-              j["K"] = r.gain ? Matrix(*r.gain) : nlohmann::json(nullptr);
-              j["S"] = r.solution ? Matrix(*r.solution) : nlohmann::json(nullptr);
-              j["poles"] = Eigenvalues(r.closed_loop_poles);
-              out << j.dump(2) << "\n";
+              j["K"] = r.gain ? reporting::MatrixJson(*r.gain) : nlohmann::json(nullptr);
+              j["S"] = r.solution ? reporting::MatrixJson(*r.solution) : nlohmann::json(nullptr);
+              j["poles"] = reporting::EigenvaluesJson(r.closed_loop_poles);
+              out << reporting::Document(j) << "\n";
             } else {
               PrintEvidence(out, r.riccati);
               if (r.gain) PrintMatrix(out, "K", *r.gain);

@@ -16,6 +16,7 @@
 #include "galata/robustness/sensitivity.hpp"
 #include "galata/robustness/singular_values.hpp"
 #include "galata/analyses/peak_search.hpp"
+#include "galata/reporting/json.hpp"
 
 namespace galata::cli {
 
@@ -59,34 +60,6 @@ std::string Name(const std::vector<std::string>& names, int i, const char* prefi
   return i < static_cast<int>(names.size()) ? names[i] : std::string(prefix) + std::to_string(i + 1);
 }
 
-nlohmann::json HinfJson(const HinfNormResult& r) {
-  nlohmann::json j = {{"status", ToString(r.status)},
-                      {"norm", JsonNumber(r.norm)},
-                      {"frequency_rad_s", JsonNumber(r.frequency_rad_s)},
-                      {"lower_bound", JsonNumber(r.lower_bound)},
-                      {"upper_bound", JsonNumber(r.upper_bound)},
-                      {"is_exact", r.is_exact},
-                      {"method", r.method},
-                      {"relative_tolerance", r.relative_tolerance},
-                      {"iterations", r.iterations},
-                      {"evaluations", r.evaluations},
-                      {"band_rad_s", {r.band_low_rad_s, JsonNumber(r.band_high_rad_s)}}};
-  if (!r.note.empty()) j["note"] = r.note;
-  return j;
-}
-
-nlohmann::json PeakJson(const Peak& p) {
-  return {{"status", ToString(p.status)},       {"value", JsonNumber(p.value)},
-          {"frequency_rad_s", JsonNumber(p.frequency_rad_s)}, {"method", p.method},
-          {"bound", p.bound},                   {"is_exact", p.is_exact},
-          {"band_rad_s", {p.band_low_rad_s, JsonNumber(p.band_high_rad_s)}},
-          {"points", p.points}};
-}
-
-nlohmann::json SearchJson(const PeakSearchResult& r) {
-  return {{"grid", PeakJson(r.grid)}, {"refined", PeakJson(r.refined)}, {"exact", HinfJson(r.exact)}, {"reported", PeakJson(r.peak)}};
-}
-
 // A frequency for a table: "inf (w -> inf)" for a crossover or peak approached at infinity.
 std::string Freq(double w, int significant) {
   return std::isinf(w) ? std::string("inf (w -> inf)") : Num(w, significant);
@@ -106,11 +79,6 @@ std::string ClosedLoop(StabilityVerdict v, AnalysisStatus status = AnalysisStatu
       break;
   }
   return "stability NOT CERTIFIED";
-}
-
-// The closed loop's stability for CSV and JSON: not_well_posed when there is no closed loop.
-std::string StabilityField(AnalysisStatus status, StabilityVerdict v) {
-  return status == AnalysisStatus::kIllPosed ? "not_well_posed" : ToString(v);
 }
 
 // A complex number for a table, without NaN: n/a when not computed, inf for an infinite gain.
@@ -151,7 +119,7 @@ Command AttachFreqresp(CLI::App& parent) {
                 j["channels"].push_back({{"output", Name(s.outputs, c.output, "y")}, {"input", Name(s.inputs, c.input, "u")},
                                          {"magnitude", mag}, {"magnitude_db", db}, {"phase_deg", ph}});
               }
-              out << j.dump(2) << "\n";
+              out << reporting::Document(j) << "\n";
               return kExitSuccess;
             }
             // Every row says whether its frequency fell on a pole and how the values came about.
@@ -193,39 +161,14 @@ Command AttachMargins(CLI::App& parent) {
             const MarginReport r = StabilityMargins(s);
             const Format f = ParseFormat(*format);
             if (f == Format::kJson) {
-              nlohmann::json j;
-              j["status"] = ToString(r.status);
-              j["gain_margins"] = nlohmann::json::array();
-              for (const auto& g : r.gain_margins)
-                j["gain_margins"].push_back({{"value", JsonNumber(g.value)}, {"value_db", JsonNumber(g.value_db)},
-                                             {"frequency_rad_s", JsonNumber(g.frequency_rad_s)}, {"kind", ToString(g.kind)}});
-              j["phase_margins"] = nlohmann::json::array();
-              for (const auto& p : r.phase_margins)
-                j["phase_margins"].push_back({{"value_deg", p.value_deg}, {"frequency_rad_s", JsonNumber(p.frequency_rad_s)},
-                                              {"at_infinite_frequency", std::isinf(p.frequency_rad_s)},
-                                              {"delay_margin_s", JsonNumber(p.delay_margin_s)}});
-              j["gain_margin"] = JsonNumber(r.gain_margin);
-              j["gain_margin_db"] = JsonNumber(r.gain_margin_db);
-              j["gain_margin_frequency_rad_s"] = JsonNumber(r.gain_margin_frequency_rad_s);
-              j["lower_gain_margin"] = JsonNumber(r.lower_gain_margin);
-              j["upper_gain_margin"] = JsonNumber(r.upper_gain_margin);
-              j["phase_margin_deg"] = JsonNumber(r.phase_margin_deg);
-              j["phase_margin_frequency_rad_s"] = JsonNumber(r.phase_margin_frequency_rad_s);
-              j["delay_margin_s"] = JsonNumber(r.delay_margin_s);
-              j["closed_loop_stable"] = r.closed_loop_stable;
-              j["closed_loop_stability"] = StabilityField(r.status, r.closed_loop_stability);
-              j["delay_margin_frequency_rad_s"] = JsonNumber(r.delay_margin_frequency_rad_s);
-              j["unit_gain_everywhere"] = r.unit_gain_everywhere;
-              j["method"] = r.method;
-              j["notes"] = r.notes;
-              j["infinite_values_are_null"] = true;
-              out << j.dump(2) << "\n";
+              const nlohmann::json j = reporting::ToJson(r);
+              out << reporting::Document(j) << "\n";
             } else if (f == Format::kCsv) {
               // One row per margin, each with the status and the evidence; one row "none" when
               // there is no crossover at all, so that the status is never lost.
               out << CsvRow({"status", "closed_loop_stability", "kind", "value", "value_db", "frequency_rad_s",
                              "delay_margin_s", "method", "notes"});
-              const std::string status = ToString(r.status), cl = StabilityField(r.status, r.closed_loop_stability),
+              const std::string status = ToString(r.status), cl = reporting::StabilityField(r.status, r.closed_loop_stability),
                                 notes = JoinNotes(r.notes);
               for (const auto& g : r.gain_margins)
                 out << CsvRow({status, cl, std::string("gain_") + ToString(g.kind), CsvNum(g.value), CsvNum(g.value_db),
@@ -259,23 +202,6 @@ Command AttachMargins(CLI::App& parent) {
             return IsSuccess(r.status) ? kExitSuccess
                                        : ComputationFailed("margins: " + std::string(ToString(r.status)) + ": " + JoinNotes(r.notes));
           }};
-}
-
-nlohmann::json DiskJson(const DiskMarginResult& d) {
-  return {{"status", ToString(d.status)},
-          {"skew", d.skew},
-          {"alpha", JsonNumber(d.alpha)},
-          {"gain_range", {JsonNumber(d.gain_min), JsonNumber(d.gain_max)}},
-          {"phase_margin_deg", JsonNumber(d.phase_margin_deg)},
-          {"frequency_rad_s", JsonNumber(d.frequency_rad_s)},
-          {"perturbation", {{"re", JsonNumber(d.f0.real())}, {"im", JsonNumber(d.f0.imag())}}},
-          {"perturbation_is_infinite", std::isinf(d.f0.real())},
-          {"delta0", {{"re", JsonNumber(d.delta0.real())}, {"im", JsonNumber(d.delta0.imag())}}},
-          {"peak", JsonNumber(d.peak)},
-          {"closed_loop_stable", d.closed_loop_stable},
-          {"closed_loop_stability", StabilityField(d.status, d.closed_loop_stability)},
-          {"evidence", HinfJson(d.norm)},
-          {"note", d.note}};
 }
 
 Command AttachDiskmargin(CLI::App& parent) {
@@ -316,23 +242,23 @@ Command AttachDiskmargin(CLI::App& parent) {
                 out << CsvRow({Name(s.inputs, static_cast<int>(k), "u"), ToString(d.status), CsvNum(d.skew), CsvNum(d.alpha),
                                CsvNum(d.gain_min), CsvNum(d.gain_max), CsvNum(d.phase_margin_deg), CsvNum(d.frequency_rad_s),
                                CsvNum(d.f0.real()), CsvNum(d.f0.imag()), CsvBool(d.closed_loop_stable),
-                               StabilityField(d.status, d.closed_loop_stability), d.norm.method, CsvBool(d.norm.is_exact), d.note});
+                               reporting::StabilityField(d.status, d.closed_loop_stability), d.norm.method, CsvBool(d.norm.is_exact), d.note});
               }
               return code;
             }
             if (f == Format::kJson) {
               if (results.size() == 1) {
-                out << DiskJson(results[0]).dump(2) << "\n";
+                out << reporting::Document(reporting::ToJson(results[0])) << "\n";
               } else {
                 nlohmann::json j;
                 j["loop_at_a_time"] = nlohmann::json::array();
                 for (std::size_t k = 0; k < results.size(); ++k) {
-                  nlohmann::json d = DiskJson(results[k]);
+                  nlohmann::json d = reporting::ToJson(results[k]);
                   d["loop"] = Name(s.inputs, static_cast<int>(k), "u");
                   j["loop_at_a_time"].push_back(d);
                 }
                 j["note"] = "each loop broken with the others closed: optimistic for simultaneous variations in all loops";
-                out << j.dump(2) << "\n";
+                out << reporting::Document(j) << "\n";
               }
               return code;
             }
@@ -390,9 +316,9 @@ Command AttachHinfnorm(CLI::App& parent) {
               }
               out << CsvRow(header) << CsvRow(row);
             } else if (f == Format::kJson) {
-              nlohmann::json j = HinfJson(r);
+              nlohmann::json j = reporting::ToJson(r);
               if (!Globals().omit_timing) j["wall_time_s"] = seconds;
-              out << j.dump(2) << "\n";
+              out << reporting::Document(j) << "\n";
             } else {
               std::vector<std::pair<std::string, std::string>> rows = {
                   {"status", ToString(r.status)},
@@ -444,8 +370,8 @@ Command AttachSigma(CLI::App& parent) {
               }
               j["condition_number"] = nlohmann::json::array();
               for (double c : r.condition_number) j["condition_number"].push_back(JsonNumber(c));
-              j["peak"] = SearchJson(peak);
-              out << j.dump(2) << "\n";
+              j["peak"] = reporting::ToJson(peak);
+              out << reporting::Document(j) << "\n";
               return code;
             }
             const bool csv = f == Format::kCsv;
@@ -509,34 +435,15 @@ Command AttachSensitivity(CLI::App& parent) {
                              "gain_margin_from_mt", "phase_margin_deg_from_mt", "guaranteed_margins_refused", "note"});
               auto guaranteed = [&](double v) { return g.available ? CsvNum(v) : std::string(); };
               out << CsvRow({ToString(r.status), CsvNum(r.ms), CsvNum(r.ms_frequency_rad_s), CsvNum(r.mt), CsvNum(r.mt_frequency_rad_s),
-                             CsvBool(r.closed_loop_stable), StabilityField(r.status, r.closed_loop_stability), r.ms_evidence.method,
+                             CsvBool(r.closed_loop_stable), reporting::StabilityField(r.status, r.closed_loop_stability), r.ms_evidence.method,
                              r.mt_evidence.method, guaranteed(g.gain_margin_from_ms), guaranteed(g.phase_margin_deg_from_ms),
                              guaranteed(g.gain_margin_from_mt), guaranteed(g.phase_margin_deg_from_mt), g.available ? "" : g.reason,
                              r.note});
             } else if (f == Format::kJson) {
-              nlohmann::json j;
-              j["status"] = ToString(r.status);
-              j["ms"] = JsonNumber(r.ms);
-              j["ms_frequency_rad_s"] = JsonNumber(r.ms_frequency_rad_s);
-              j["mt"] = JsonNumber(r.mt);
-              j["mt_frequency_rad_s"] = JsonNumber(r.mt_frequency_rad_s);
-              j["closed_loop_stable"] = r.closed_loop_stable;
-              j["closed_loop_stability"] = StabilityField(r.status, r.closed_loop_stability);
-              j["ms_evidence"] = HinfJson(r.ms_evidence);
-              j["mt_evidence"] = HinfJson(r.mt_evidence);
-              j["ms_route"] = ms_route ? SearchJson(*ms_route) : nlohmann::json(nullptr);
-              j["mt_route"] = mt_route ? SearchJson(*mt_route) : nlohmann::json(nullptr);
-              if (g.available) {
-                j["guaranteed_margins"] = {{"gain_margin_from_ms", JsonNumber(g.gain_margin_from_ms)},
-                                           {"phase_margin_deg_from_ms", JsonNumber(g.phase_margin_deg_from_ms)},
-                                           {"gain_margin_from_mt", JsonNumber(g.gain_margin_from_mt)},
-                                           {"phase_margin_deg_from_mt", JsonNumber(g.phase_margin_deg_from_mt)}};
-              } else {
-                j["guaranteed_margins"] = nullptr;
-                j["guaranteed_margins_refused"] = g.reason;
-              }
-              if (!r.note.empty()) j["note"] = r.note;
-              out << j.dump(2) << "\n";
+              nlohmann::json j = reporting::ToJson(r);
+              j["ms_route"] = ms_route ? reporting::ToJson(*ms_route) : nlohmann::json(nullptr);
+              j["mt_route"] = mt_route ? reporting::ToJson(*mt_route) : nlohmann::json(nullptr);
+              out << reporting::Document(j) << "\n";
             } else {
               auto method = [](const HinfNormResult& e) { return e.method.empty() ? std::string("not computed") : e.method; };
               std::vector<std::pair<std::string, std::string>> rows = {

@@ -18,9 +18,9 @@ int main(int argc, char** argv) {
   const TrimProblem problem = TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s,
                                                 fc.flight_path_angle_rad);
   std::optional<TrimPoint> point;
-  for (const auto& solver : SolverNames()) {
+  for (SolverId solver : EquationSolvers()) {
     const TrimResult t = Trim(model, problem, solver);
-    std::printf("%-6s %-10s iterations %3d  max|r| %.2e  alpha %.6f rad\n", solver.c_str(), ToString(t.solve.status),
+    std::printf("%-6s %-10s iterations %3d  max|r| %.2e  alpha %.6f rad\n", ToString(solver), ToString(t.solve.status),
                 t.solve.iterations, t.solve.residual_norm, t.trimmed() ? t.point->alpha_rad() : 0.0);
     if (!t.trimmed()) return 1;
     if (!point) point = t.point;

@@ -1,7 +1,9 @@
 #include "ipopt_solver.hpp"
 
 #include <cmath>
-#include <cstdlib>
+#include <type_traits>
+#include <variant>
+#include <vector>
 #include <exception>
 
 #include <IpIpoptApplication.hpp>
@@ -10,6 +12,7 @@
 
 #include "dense_kkt_solver.hpp"
 #include "lagrangian_hessian.hpp"
+#include "galata/core/format.hpp"
 #include "galata/core/jacobian.hpp"
 
 namespace galata {
@@ -80,7 +83,8 @@ constexpr int kMaxDifferencedHessian = 60;
 
 class ProgramNlp final : public Ipopt::TNLP {
  public:
-  ProgramNlp(const Program& p, bool hessian) : p_(p), hessian_(hessian), x_final_(p.Start()) {}
+  ProgramNlp(const Program& p, bool hessian, bool exact_jacobian)
+      : p_(p), hessian_(hessian), exact_jacobian_(exact_jacobian), x_final_(p.Start()) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -118,6 +122,11 @@ class ProgramNlp final : public Ipopt::TNLP {
       return true;
     }
     return Guard([&] {
+      if (exact_jacobian_) {
+        double f = 0.0;
+        ++evaluations_;
+        return p_.objective->EvaluateWithJacobian(x, &f, grad) && AllFinite(grad, n);
+      }
       const NumericalJacobian j = Differentiate(*p_.objective, x, n);
       if (!j.ok) return false;
       for (Index i = 0; i < n; ++i) grad[i] = j.jacobian(0, i);
@@ -127,6 +136,7 @@ class ProgramNlp final : public Ipopt::TNLP {
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     return Guard([&] {
       ++evaluations_;
+      if (m == 0) return true;
       if (!p_.equations->Evaluate(x, g)) return false;
       for (Index j = 0; j < m; ++j)
         if (!std::isfinite(g[j])) return false;
@@ -144,6 +154,11 @@ class ProgramNlp final : public Ipopt::TNLP {
       return true;
     }
     return Guard([&] {
+      if (exact_jacobian_) {
+        std::vector<double> g(static_cast<std::size_t>(m));
+        ++evaluations_;
+        return p_.equations->EvaluateWithJacobian(x, g.data(), values) && AllFinite(values, n * m);
+      }
       const NumericalJacobian jac = Differentiate(*p_.equations, x, n);
       if (!jac.ok) return false;
       for (Index j = 0, k = 0; j < m; ++j)
@@ -186,6 +201,11 @@ class ProgramNlp final : public Ipopt::TNLP {
   const std::string& callback_error() const { return callback_error_; }
 
  private:
+  static bool AllFinite(const Number* v, Index count) {
+    for (Index i = 0; i < count; ++i)
+      if (!std::isfinite(v[i])) return false;
+    return true;
+  }
   // Exceptions must never cross Ipopt's callbacks: report failure instead.
   template <typename F>
   bool Guard(F&& f, Index) {
@@ -211,6 +231,7 @@ class ProgramNlp final : public Ipopt::TNLP {
 
   const Program& p_;
   const bool hessian_;
+  const bool exact_jacobian_;  // the program's own Jacobian (dual numbers) instead of differences
   Eigen::VectorXd x_final_;
   int evaluations_ = 0;
   std::string callback_error_;
@@ -257,20 +278,24 @@ class IpoptSolver final : public Solver {
     if (p.num_variables() + p.num_equations() <= ipopt_detail::kDenseKktMaxOrder)
       o.SetStringValue("linear_solver", "ma27");
     SolveResult r;
-    for (const auto& [key, value] : options.ipopt_options) {
-      // Native pass-through: integer, then real, then string, as Ipopt's option types demand.
-      char* end = nullptr;
-      const long as_int = std::strtol(value.c_str(), &end, 10);
-      bool ok = end && *end == '\0' && o.SetIntegerValue(key, static_cast<Ipopt::Index>(as_int), true, true);
-      if (!ok) {
-        const double as_real = std::strtod(value.c_str(), &end);
-        ok = end && *end == '\0' && o.SetNumericValue(key, as_real, true, true);
-      }
-      if (!ok) ok = o.SetStringValue(key, value, true, true);
+    for (const IpoptOption& option : options.ipopt_options) {
+      // Native pass-through with the type the caller declared (Ipopt's own option types).
+      const bool ok = std::visit(
+          [&](const auto& v) {
+            using V = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<V, int>) return o.SetIntegerValue(option.name, v, true, true);
+            else if constexpr (std::is_same_v<V, double>) return o.SetNumericValue(option.name, v, true, true);
+            else return o.SetStringValue(option.name, v, true, true);
+          },
+          option.value);
       if (!ok) {
         r.status = SolveStatus::kInvalidProblem;
         r.native_status = "Invalid_Option";
-        r.message = "Ipopt refused the option " + key + " = " + value;
+        r.message = "Ipopt refused the option " + option.name + " = " +
+                    std::visit([](const auto& v) {
+                      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>) return v;
+                      else return FormatNumber(static_cast<double>(v));
+                    }, option.value);
         r.last_iterate = p.Start();
         return r;
       }
@@ -279,7 +304,9 @@ class IpoptSolver final : public Solver {
     std::string hessian;
     o.GetStringValue("hessian_approximation", hessian, "");
     const bool differenced_hessian = p.objective && hessian == "exact";
-    Ipopt::SmartPtr<ProgramNlp> nlp = new ProgramNlp(p, differenced_hessian);
+    const bool exact_jacobian = options.ipopt_exact_jacobian && (!p.equations || p.equations->has_jacobian()) &&
+                                (!p.objective || p.objective->has_jacobian());
+    Ipopt::SmartPtr<ProgramNlp> nlp = new ProgramNlp(p, differenced_hessian, exact_jacobian);
     // An empty file name: never read an ipopt.opt from the working directory behind the
     // caller's back (results must not depend on where galata runs).
     Ipopt::ApplicationReturnStatus status = app->Initialize("");
@@ -297,7 +324,9 @@ class IpoptSolver final : public Solver {
                                                              : "zero (equations only)";
     const std::string kkt_method =
         linear_solver == "ma27" ? "dense Bunch-Kaufman LDL' (LAPACK DSYTRF), equilibrated" : linear_solver;
-    r.method = "Ipopt interior point; Richardson central-difference Jacobian; Hessian " + hessian_method +
+    r.method = std::string("Ipopt interior point; ") +
+               (exact_jacobian ? "exact Jacobian (forward-mode dual numbers)" : "Richardson central-difference Jacobian") +
+               "; Hessian " + hessian_method +
                "; KKT factorization " + kkt_method;
     return r;
   }

@@ -233,10 +233,10 @@ TEST(DenseKktSolver, IpoptTrimsWithItAndAgreesWithMumps) {
     const auto cases = TrimCatalogue(m);
     const auto c = std::find_if(cases.begin(), cases.end(), [&](const TrimCase& t) { return t.name == name; });
     ASSERT_NE(c, cases.end()) << name;
-    const TrimResult dense = Trim(m, c->problem, "ipopt");
+    const TrimResult dense = Trim(m, c->problem, SolverId::kIpopt);
     SolverOptions with_mumps;
     with_mumps.ipopt_options = {{"linear_solver", "mumps"}};
-    const TrimResult mumps = Trim(m, c->problem, "ipopt", with_mumps);
+    const TrimResult mumps = Trim(m, c->problem, SolverId::kIpopt, with_mumps);
     ASSERT_TRUE(dense.trimmed()) << name << ": " << dense.solve.message;
     ASSERT_TRUE(mumps.trimmed()) << name << ": " << mumps.solve.message;
     EXPECT_NE(dense.solve.method.find("Bunch-Kaufman"), std::string::npos) << dense.solve.method;

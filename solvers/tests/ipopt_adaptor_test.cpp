@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "galata/solvers/solver.hpp"
+#include "galata/dispatch/dispatch.hpp"
 #include "ipopt/lagrangian_hessian.hpp"
 
 namespace galata {
@@ -151,11 +151,11 @@ TEST(IpoptAdaptor, ANativeExactHessianOptionIsHonouredOnLargePrograms) {
   p.objective = MakeProgramFunction(DistanceToRamp{});
   p.equations = MakeProgramFunction(SumIsZero{});
   p.tolerance = 1e-9;
-  const SolveResult quasi_newton = Solve(p, "ipopt");
+  const SolveResult quasi_newton = Solve(p, SolverId::kIpopt);
   EXPECT_NE(quasi_newton.method.find("limited-memory"), std::string::npos) << quasi_newton.method;
   SolverOptions exact;
   exact.ipopt_options = {{"hessian_approximation", "exact"}};
-  const SolveResult r = Solve(p, "ipopt", exact);
+  const SolveResult r = Solve(p, SolverId::kIpopt, exact);
   ASSERT_TRUE(r.converged()) << r.native_status << " " << r.message;
   EXPECT_NE(r.method.find("central differences of the Lagrangian"), std::string::npos) << r.method;
   EXPECT_LE(r.iterations, 5);  // a quadratic program with its exact Hessian
@@ -166,7 +166,7 @@ TEST(IpoptAdaptor, NonQuadraticObjectiveReachesTheLambertWOptimum) {
   Program p = TwoVariableProgram(2.0, -3.0);
   p.objective = MakeProgramFunction(ExpObjective{});
   p.equations = MakeProgramFunction(SumIsOne{});
-  const SolveResult r = Solve(p, "ipopt");
+  const SolveResult r = Solve(p, SolverId::kIpopt);
   ASSERT_TRUE(r.converged()) << r.native_status << " " << r.message;
   const double t = LambertW(std::exp(1.0) / 2.0);
   EXPECT_NEAR((*r.solution)(0), 1.0 - t, 1e-8);
@@ -180,7 +180,7 @@ TEST(IpoptAdaptor, QuadraticConstraintCurvatureGivesTheMinimumOnTheCircle) {
   Program p = TwoVariableProgram(-0.5, -1.2);
   p.objective = MakeProgramFunction(SumObjective{});
   p.equations = MakeProgramFunction(OnTheCircle{});
-  const SolveResult r = Solve(p, "ipopt");
+  const SolveResult r = Solve(p, SolverId::kIpopt);
   ASSERT_TRUE(r.converged()) << r.native_status << " " << r.message;
   EXPECT_NEAR((*r.solution)(0), -1.0, 1e-9);
   EXPECT_NEAR((*r.solution)(1), -1.0, 1e-9);

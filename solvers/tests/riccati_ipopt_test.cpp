@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "galata/problems/riccati_program.hpp"
-#include "galata/solvers/solver.hpp"
+#include "galata/dispatch/dispatch.hpp"
 #include "galata/testing/matrix_compare.hpp"
 
 namespace galata {
@@ -18,7 +18,7 @@ Eigen::MatrixXd SolveByIpopt(RiccatiKind kind, const Eigen::MatrixXd& a, const E
   const Program p = MakeRiccatiInequalityProgram(kind, a, b, q, r);
   SolverOptions o;
   o.max_iterations = 500;
-  const SolveResult s = Solve(p, "ipopt", o);
+  const SolveResult s = Solve(p, SolverId::kIpopt, o);
   EXPECT_TRUE(s.converged()) << ToString(s.status) << " " << s.native_status << " " << s.message;
   return s.converged() ? RiccatiSolutionFromProgram(static_cast<int>(a.rows()), *s.solution)
                        : Eigen::MatrixXd::Constant(a.rows(), a.rows(), NAN);

@@ -20,14 +20,14 @@ const AircraftModel& Nt33a() {
 }
 
 struct Param {
-  std::string solver;
+  SolverId solver;
   std::string case_name;
 };
 void PrintTo(const Param& p, std::ostream* os) { *os << p.solver << "/" << p.case_name; }
 
 std::vector<Param> AllParams() {
   std::vector<Param> out;
-  for (const auto& s : SolverNames())
+  for (SolverId s : EquationSolvers())
     for (const auto& c : TrimCatalogue(Nt33a())) out.push_back({s, c.name});
   return out;
 }
@@ -44,7 +44,7 @@ class TrimCatalogueTest : public ::testing::TestWithParam<Param> {};
 TEST_P(TrimCatalogueTest, TrimsOrSaysWhyNot) {
   const auto& [solver, case_name] = GetParam();
   const TrimCase& c = CaseNamed(case_name);
-  if (!c.square && solver != "ipopt") {
+  if (!c.square && solver != SolverId::kIpopt) {
     // Newton and Ceres must refuse, with a reason, not attempt and fail silently.
     const TrimResult t = Trim(Nt33a(), c.problem, solver);
     EXPECT_EQ(t.solve.status, SolveStatus::kUnsupported);
@@ -76,9 +76,9 @@ TEST_P(TrimCatalogueTest, TrimsOrSaysWhyNot) {
 
 std::vector<Param> AgreementParams() {
   std::vector<Param> out;
-  for (const auto& s : SolverNames())
+  for (SolverId s : EquationSolvers())
     for (const auto& c : TrimCatalogue(Nt33a()))
-      if (s != "newton" && c.square && c.expect_trim) out.push_back({s, c.name});
+      if (s != SolverId::kNewton && c.square && c.expect_trim) out.push_back({s, c.name});
   return out;
 }
 
@@ -87,7 +87,7 @@ class TrimAgreementTest : public ::testing::TestWithParam<Param> {};
 TEST_P(TrimAgreementTest, AgreesWithTheNewtonReference) {
   const auto& [solver, case_name] = GetParam();
   const TrimCase& c = CaseNamed(case_name);
-  const TrimResult reference = Trim(Nt33a(), c.problem, "newton");
+  const TrimResult reference = Trim(Nt33a(), c.problem, SolverId::kNewton);
   const TrimResult t = Trim(Nt33a(), c.problem, solver);
   ASSERT_TRUE(reference.trimmed() && t.trimmed());
   // Both satisfy |r| <= tol; the Jacobian maps that to a difference in the variables that is
@@ -99,18 +99,18 @@ TEST_P(TrimAgreementTest, AgreesWithTheNewtonReference) {
 }
 
 std::string ParamName(const ::testing::TestParamInfo<Param>& info) {
-  return info.param.solver + "_" + info.param.case_name;
+  return std::string(ToString(info.param.solver)) + "_" + info.param.case_name;
 }
 INSTANTIATE_TEST_SUITE_P(AllSolvers, TrimCatalogueTest, ::testing::ValuesIn(AllParams()), ParamName);
 INSTANTIATE_TEST_SUITE_P(CeresAndIpopt, TrimAgreementTest, ::testing::ValuesIn(AgreementParams()), ParamName);
 
 TEST(TrimSolvers, MinimumEffortTrimNeedsNoMoreEffortThanTheCoordinatedTrim) {
   const TrimCase& c = CaseNamed("minimum_effort_free_sideslip");
-  const TrimResult t = Trim(Nt33a(), c.problem, "ipopt");
+  const TrimResult t = Trim(Nt33a(), c.problem, SolverId::kIpopt);
   ASSERT_TRUE(t.trimmed()) << t.solve.message;
   // The coordinated (zero-sideslip) trim is feasible for the relaxed problem, so the optimum
   // can be no worse; for this symmetric aircraft both have zero lateral controls.
-  const TrimResult coordinated = Trim(Nt33a(), CaseNamed("straight_level").problem, "newton");
+  const TrimResult coordinated = Trim(Nt33a(), CaseNamed("straight_level").problem, SolverId::kNewton);
   const auto effort = [](const TrimPoint& p) {
     return std::pow(p.controls.elevator_rad / 0.4363323129985824, 2) +
            std::pow(p.controls.aileron_rad / 0.3490658503988659, 2) +
@@ -121,21 +121,21 @@ TEST(TrimSolvers, MinimumEffortTrimNeedsNoMoreEffortThanTheCoordinatedTrim) {
 
 TEST(TrimSolvers, MaximumClimbSitsOnTheThrustLimit) {
   const TrimCase& c = CaseNamed("maximum_climb_at_thrust_limit");
-  const TrimResult t = Trim(Nt33a(), c.problem, "ipopt");
+  const TrimResult t = Trim(Nt33a(), c.problem, SolverId::kIpopt);
   ASSERT_TRUE(t.trimmed()) << t.solve.message;
   EXPECT_NEAR(t.point->controls.thrust_N, Nt33a().thrust.max_thrust_N, 1e-6 * Nt33a().thrust.max_thrust_N);
   EXPECT_GT(t.point->flight_path_angle_rad, 0.05);
   // Any steeper climb must need more thrust than the engine has.
   TrimProblem steeper = TrimProblem::Make(Nt33a(), Manoeuvre::kStraight, 0.0, c.problem.airspeed_m_s,
                                           t.point->flight_path_angle_rad + 0.01);
-  EXPECT_FALSE(Trim(Nt33a(), steeper, "newton").trimmed());
+  EXPECT_FALSE(Trim(Nt33a(), steeper, SolverId::kNewton).trimmed());
 }
 
 TEST(TrimSolvers, SteadyTurnSatisfiesTheCentripetalBalanceInNed) {
   // In a steady turn the specific force plus gravity is exactly the centripetal acceleration
   // omega x v (omega about NED down), whatever the coordination rule.
   for (const char* name : {"turn_bank_30deg", "turn_rate_3deg_s", "turn_ball_centred", "climbing_turn"}) {
-    const TrimResult t = Trim(Nt33a(), CaseNamed(name).problem, "newton");
+    const TrimResult t = Trim(Nt33a(), CaseNamed(name).problem, SolverId::kNewton);
     ASSERT_TRUE(t.trimmed()) << name;
     const TrimPoint& p = *t.point;
     const double omega = p.z[static_cast<int>(TrimVariable::kTurnRate)];
@@ -148,14 +148,14 @@ TEST(TrimSolvers, SteadyTurnSatisfiesTheCentripetalBalanceInNed) {
     // And the point-mass rule of thumb omega = g tan(phi) / V holds to about a percent.
     EXPECT_NEAR(omega, 9.80665 * std::tan(p.roll_rad()) / p.airspeed_m_s, 0.01 * std::abs(omega)) << name;
   }
-  const TrimResult t = Trim(Nt33a(), CaseNamed("turn_bank_30deg").problem, "newton");
+  const TrimResult t = Trim(Nt33a(), CaseNamed("turn_bank_30deg").problem, SolverId::kNewton);
   EXPECT_NEAR(t.point->beta_rad(), 0.0, 1e-12);
 }
 
 TEST(TrimSolvers, CeresConvergenceWithAResidualAboveToleranceIsNotATrim) {
   // Far beyond the thrust limit Ceres stops at a least-squares minimum and reports CONVERGENCE;
   // that point must not be returned as a trim.
-  const TrimResult t = Trim(Nt33a(), CaseNamed("beyond_thrust_limit").problem, "ceres");
+  const TrimResult t = Trim(Nt33a(), CaseNamed("beyond_thrust_limit").problem, SolverId::kCeres);
   EXPECT_FALSE(t.trimmed());
   EXPECT_GT(t.solve.residual_norm, t.problem.tolerance);
   if (t.solve.native_status == "CONVERGENCE") EXPECT_EQ(t.solve.status, SolveStatus::kResidualTooLarge);
@@ -163,10 +163,26 @@ TEST(TrimSolvers, CeresConvergenceWithAResidualAboveToleranceIsNotATrim) {
 
 TEST(TrimSolvers, UnknownSolverNameIsRefusedWithTheChoices) {
   try {
-    MakeSolver("fmincon");
+    ParseSolverId("fmincon");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("newton, ceres, ipopt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("newton, ceres, ipopt, nlopt"), std::string::npos) << e.what();
+  }
+  for (SolverId id : AllSolvers()) EXPECT_EQ(ParseSolverId(ToString(id)), id);
+}
+
+TEST(TrimSolvers, IpoptWithTheProgramsExactJacobianTrimsToTheSamePoint) {
+  for (const char* name : {"straight_level", "turn_bank_30deg"}) {
+    SolverOptions exact;
+    exact.ipopt_exact_jacobian = true;
+    const TrimResult reference = Trim(Nt33a(), CaseNamed(name).problem, SolverId::kNewton);
+    const TrimResult t = Trim(Nt33a(), CaseNamed(name).problem, SolverId::kIpopt, exact);
+    ASSERT_TRUE(reference.trimmed() && t.trimmed()) << name << ": " << t.solve.message;
+    EXPECT_NE(t.solve.method.find("exact Jacobian"), std::string::npos) << t.solve.method;
+    for (int i = 0; i < kNumTrimVariables; ++i) {
+      const double scale = i == static_cast<int>(TrimVariable::kThrust) ? 1e4 : 1.0;
+      EXPECT_NEAR(t.point->z[i], reference.point->z[i], 1e-6 * scale) << name;
+    }
   }
 }
 
@@ -178,9 +194,9 @@ TEST(TrimSolvers, ResultDefaultsReadAsFailure) {
 }
 
 TEST(TrimSolvers, ReportsEvidenceWithEveryResult) {
-  for (const auto& s : SolverNames()) {
+  for (SolverId s : EquationSolvers()) {
     const TrimResult t = Trim(Nt33a(), CaseNamed("straight_level").problem, s);
-    EXPECT_EQ(t.solve.solver, s);
+    EXPECT_EQ(t.solve.solver, ToString(s));
     EXPECT_GT(t.solve.iterations, 0) << s;
     EXPECT_GT(t.solve.evaluations, 0) << s;
     EXPECT_GT(t.solve.wall_time_s, 0.0) << s;

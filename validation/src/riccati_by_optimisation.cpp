@@ -11,7 +11,7 @@
 #include "galata/riccati/residual.hpp"
 #include "galata/riccati_collections/carex.hpp"
 #include "galata/riccati_collections/darex.hpp"
-#include "galata/solvers/solver.hpp"
+#include "galata/dispatch/dispatch.hpp"
 
 namespace galata::validation {
 
@@ -35,7 +35,7 @@ RiccatiRouteComparison Compare(const riccati::BenchmarkExample& e) {
       continuous ? RiccatiKind::kContinuous : RiccatiKind::kDiscrete, e.A, e.B, e.Q, e.R, e.S, kProgramTolerance);
   SolverOptions options;
   options.max_iterations = 500;
-  const SolveResult s = Solve(program, "ipopt", options);
+  const SolveResult s = Solve(program, SolverId::kIpopt, options);
   c.ipopt_status = s.status;
   c.ipopt_native_status = s.native_status;
   c.ipopt_iterations = s.iterations;

@@ -31,7 +31,7 @@ struct LoopDeclaration {
 };
 
 struct PointAnalysisOptions {
-  std::string solver = "ceres";
+  SolverId solver = SolverId::kCeres;
   SolverOptions solver_options;
   LinearizationMethod linearization = LinearizationMethod::kAutodiff;
   bool cross_check = false;  // also linearise the other way and compare the two
