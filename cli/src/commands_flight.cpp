@@ -175,12 +175,12 @@ Command AttachLinearize(CLI::App& parent) {
               j["inputs"] = FlightInputNames();
               j["x0"] = std::vector<double>(x.data(), x.data() + x.size());
               j["u0"] = std::vector<double>(u.data(), u.data() + u.size());
-              j["A"] = MatrixJson(primary.A);
-              j["B"] = MatrixJson(primary.B);
+              j["A"] = reporting::MatrixJson(primary.A);
+              j["B"] = reporting::MatrixJson(primary.B);
               if (fd) {
-                j["fd"] = {{"A", MatrixJson(fd->A)}, {"B", MatrixJson(fd->B)},
-                           {"A_error_estimate", MatrixJson(fd->A_error_estimate)},
-                           {"B_error_estimate", MatrixJson(fd->B_error_estimate)},
+                j["fd"] = {{"A", reporting::MatrixJson(fd->A)}, {"B", reporting::MatrixJson(fd->B)},
+                           {"A_error_estimate", reporting::MatrixJson(fd->A_error_estimate)},
+                           {"B_error_estimate", reporting::MatrixJson(fd->B_error_estimate)},
                            {"function_evaluations", fd->function_evaluations}};
               }
               if (fd && ad) {

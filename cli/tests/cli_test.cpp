@@ -37,7 +37,7 @@ TEST(Cli, HelpListsTheCommands) {
   const Output o = RunCommand(Galata() + " --help");
   EXPECT_EQ(o.code, 0);
   // Each command heads its own line of the subcommand list ("  name   summary").
-  for (const char* c : {"atmosphere", "capabilities", "verification", "trim", "linearize", "modes", "freqresp", "margins",
+  for (const char* c : {"atmosphere", "capabilities", "verification", "trim", "linearize", "modes", "analyse", "freqresp", "margins",
                         "diskmargin", "hinfnorm", "sigma", "sensitivity", "riccati", "lqr", "bench"})
     EXPECT_NE(o.out.find("\n  " + std::string(c) + " "), std::string::npos) << c << "\n" << o.out;
 }

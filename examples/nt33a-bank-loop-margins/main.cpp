@@ -6,11 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "galata/analyses/flight_condition.hpp"
 #include "galata/models/model_file.hpp"
-#include "galata/robustness/disk_margin.hpp"
-#include "galata/robustness/margins.hpp"
-#include "galata/analyses/linearize.hpp"
-#include "galata/analyses/trim.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata;
@@ -20,22 +17,20 @@ int main(int argc, char** argv) {
   }
   const AircraftModel model = LoadAircraftModel(argv[1]);
   const auto& fc = model.flight_condition;
-  const TrimResult t = Trim(model, TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s, 0.0), SolverId::kCeres);
-  if (!t.trimmed()) return 1;
-  const Linearization lin = Linearize(model, FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);
-  const StateSpace lateral = LateralSubsystem(lin);  // states [v p r phi], inputs [aileron rudder]
-  StateSpace loop;
-  loop.A = lateral.A;
-  loop.B = 0.5 * lateral.B.col(0);   // the gain of 0.5 on aileron
-  loop.C = lateral.C.row(3);         // bank angle
-  loop.D = Eigen::MatrixXd::Zero(1, 1);
-  loop.states = lateral.states;
-  loop.inputs = {"aileron_rad"};
-  loop.outputs = {"phi_rad"};
-  if (argc > 2) WriteSystemFile(loop, argv[2], "NT-33A bank-angle loop: 0.5 x (phi / aileron), negative unit feedback");
+  // One point through the pipeline: trim (Ceres), autodiff linearisation, modes, and the loop.
+  PointAnalysisOptions options;
+  options.loops = {{{"bank", {"aileron_rad"}, {"phi_rad"}, 0.5, FeedbackSign::kNegative}, PlantAxis::kLateral}};
+  const FlightConditionAnalysis point = AnalyseFlightCondition(
+      model, TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s, 0.0), options);
+  if (!point.ok()) {
+    std::fprintf(stderr, "%s\n", point.message.c_str());
+    return 1;
+  }
+  const LoopAnalysis& bank = point.loops[0];
+  if (argc > 2) WriteSystemFile(bank.loop, argv[2], "NT-33A bank-angle loop: 0.5 x (phi / aileron), negative unit feedback");
 
-  const robustness::MarginReport m = robustness::StabilityMargins(loop);
-  const robustness::DiskMarginResult d = robustness::DiskMargin(loop, 0.0);
+  const robustness::MarginReport& m = *bank.margins;
+  const robustness::DiskMarginResult& d = bank.disk_margins[0];
   std::printf("closed loop stable: %s\n", m.closed_loop_stable ? "yes" : "no");
   std::printf("phase crossovers: %zu -> gain margin %s\n", m.gain_margins.size(),
               std::isinf(m.gain_margin) ? "infinite" : std::to_string(m.gain_margin).c_str());
