@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package galata needs to build, test, benchmark and fuzz.
 # This list is the only place the project's dependencies are named. Idempotent: only
-# packages that are missing are passed to apt-get, so a second run does nothing.
+# packages that are missing are passed to apt-get, so a second run does nothing. It then pins
+# the LAPACK and BLAS provider to ATLAS (ADR 0007) if the alternatives point elsewhere.
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,8 @@ packages=(
   libeigen3-dev libceres-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libbenchmark-dev liblapacke-dev
+  # ATLAS: the LAPACK and BLAS provider, pinned below (ADR 0007); libceres links its libf77blas
+  libatlas3-base
   # the reference LAPACK and BLAS: the second provider of the tier-2 determinism check
   liblapack3 libblas3
   # clang and libFuzzer: the sanitizer build, the tier-2 compiler check and the fuzz targets
@@ -22,14 +25,27 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ "${#missing[@]}" -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
-fi
-
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The provider is pinned, not left to the alternatives' priorities: installing another one
+# (OpenBLAS has priority 100, ATLAS 35) would otherwise take over liblapack.so.3 and libblas.so.3.
+lib=/usr/lib/x86_64-linux-gnu
+for name in libblas.so.3 liblapack.so.3; do
+  link="$name-x86_64-linux-gnu"
+  target="$lib/atlas/$name"
+  if [ "$(update-alternatives --query "$link" | sed -n 's/^Value: //p')" != "$target" ] ||
+     update-alternatives --query "$link" | grep -q '^Status: auto'; then
+    echo "install-deps: pinning $link to $target"
+    $SUDO update-alternatives --set "$link" "$target"
+  fi
+done

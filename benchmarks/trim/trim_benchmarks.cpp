@@ -3,6 +3,9 @@
 //   BM_TrimRobustness/<solver>     1000 seeded random starts over five flight conditions:
 //                                  counters success_rate, mean_iterations, us_per_trim
 //   BM_Linearize/<method>          cost of a 12x16 Jacobian; counter max_abs_error vs autodiff
+//   BM_TrimIpoptJacobian/<case>/<exact>  Ipopt on every trim catalogue case with Richardson
+//                                  differences (0) or the program's exact Jacobian (1):
+//                                  counters solver_iterations, evaluations, trimmed
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -12,6 +15,7 @@
 #include "galata/models/model_file.hpp"
 #include "galata/analyses/linearize.hpp"
 #include "galata/analyses/trim.hpp"
+#include "galata/problems/trim_catalogue.hpp"
 
 namespace galata {
 namespace {
@@ -147,10 +151,29 @@ void BM_Linearize(benchmark::State& state) {
   }
   Eigen::MatrixXd reference(kNumFlightStates, kNumFlightStates + kNumFlightInputs);
   reference << ad.A, ad.B;
-  state.SetLabel(method == 0 ? "central difference" : method == 1 ? "central difference + Richardson" : "autodiff (Ceres Jets)");
+  state.SetLabel(method == 0 ? "central difference" : method == 1 ? "central difference + Richardson" : "autodiff (dual numbers)");
   state.counters["max_abs_error_vs_autodiff"] = (jac - reference).cwiseAbs().maxCoeff();
 }
 BENCHMARK(BM_Linearize)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+void BM_TrimIpoptJacobian(benchmark::State& state) {
+  static const std::vector<TrimCase> cases = TrimCatalogue(Nt33a());
+  const TrimCase& c = cases.at(static_cast<std::size_t>(state.range(0)));
+  SolverOptions o;
+  o.ipopt_exact_jacobian = state.range(1) == 1;
+  TrimResult t;
+  for (auto _ : state) {
+    t = Trim(Nt33a(), c.problem, SolverId::kIpopt, o);
+    benchmark::DoNotOptimize(t);
+  }
+  state.SetLabel(c.name + (o.ipopt_exact_jacobian ? ", exact Jacobian" : ", Richardson differences"));
+  state.counters["solver_iterations"] = t.solve.iterations;
+  state.counters["evaluations"] = t.solve.evaluations;
+  state.counters["trimmed"] = t.trimmed();
+}
+BENCHMARK(BM_TrimIpoptJacobian)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, static_cast<int>(TrimCatalogue(Nt33a()).size()) - 1, 1), {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace galata

@@ -349,6 +349,13 @@ void PrintPointTable(std::ostream& out, const AircraftModel& model, const Flight
       rows.push_back({"margins", std::string(ToString(m.status)) + "; gain margin " + Num(m.gain_margin, 6) + ", phase margin " +
                                      Num(m.phase_margin_deg, 6) + " deg at " + Num(m.phase_margin_frequency_rad_s, 6) +
                                      " rad/s, delay margin " + Num(m.delay_margin_s, 6) + " s"});
+      if (m.gain_margins.empty()) rows.push_back({"  phase crossovers", "none: the gain margin is infinite"});
+      for (const auto& g : m.gain_margins)
+        rows.push_back({"  phase crossover", std::string(ToString(g.kind)) + " gain margin " + Num(g.value, 6) + " (" +
+                                                 Num(g.value_db, 5) + " dB) at " + Num(g.frequency_rad_s, 6) + " rad/s"});
+      for (const auto& p : m.phase_margins)
+        rows.push_back({"  gain crossover", "phase margin " + Num(p.value_deg, 6) + " deg at " + Num(p.frequency_rad_s, 6) +
+                                                " rad/s, delay margin " + Num(p.delay_margin_s, 6) + " s"});
     }
     for (std::size_t k = 0; k < a.disk_margins.size(); ++k) {
       const auto& d = a.disk_margins[k];

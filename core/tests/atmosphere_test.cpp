@@ -9,7 +9,7 @@ namespace galata {
 namespace {
 
 // A minimal forward-mode number, enough to show the atmosphere is written for any scalar
-// type and differentiates correctly (Ceres Jets are exercised in solvers/).
+// type and differentiates correctly (dual numbers are exercised in solvers/ and analyses/).
 struct Dual {
   double a = 0.0, d = 0.0;
   Dual() = default;

@@ -217,7 +217,7 @@ std::vector<Case> TrimCases() {
   cases.push_back(Case{
       "linearize.cross_check", "Linearisation two ways: autodiff against Richardson central differences",
       "Each method against the other, within the finite-difference error estimate", Status::kSelfConsistent,
-      "Ceres Jets through the same templated functor against central differences with a per-entry "
+      "Forward-mode dual numbers through the same templated functor against central differences with a per-entry "
       "truncation-plus-rounding estimate, at the trim and at awkward points (alpha ~ 0, beta = 0, tiny rates, "
       "a banked state with sideslip): every entry of A and B agrees within the estimate. At a symmetric trim "
       "the longitudinal and lateral axes decouple exactly; in a turn they do not.",

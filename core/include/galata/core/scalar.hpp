@@ -1,6 +1,6 @@
 #pragma once
 // Helpers for code templated on the scalar type (double, or an automatic-differentiation
-// number such as a Ceres Jet, whose value is the member `a`). core never names a Jet type.
+// number: galata::Dual, core/dual.hpp, whose value is the member `a`).
 #include <type_traits>
 
 namespace galata {

@@ -2,7 +2,7 @@
 // A rigid aircraft described by non-dimensional stability and control derivatives expanded
 // about a reference point, with thrust along the body x axis, flying in the U.S. Standard
 // Atmosphere 1976 over a flat, non-rotating Earth. The physics is templated on the scalar type:
-// the same code runs in double (Newton, finite differences) and on Ceres Jets (autodiff).
+// the same code runs in double (Newton, finite differences) and on dual numbers (autodiff, core/dual.hpp).
 #include <cmath>
 #include <string>
 
