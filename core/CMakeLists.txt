@@ -9,6 +9,7 @@ add_library(galata_core
   src/format.cpp
   src/state_space.cpp
   src/modal.cpp
+  src/linear_algebra_provider.cpp
 )
 add_library(galata::core ALIAS galata_core)
 set_target_properties(galata_core PROPERTIES EXPORT_NAME core OUTPUT_NAME galata_core)

@@ -62,11 +62,11 @@ TEST(PeakSearch, GridNeverExceedsRefinedNeverExceedsExact) {
     EXPECT_LE(r.grid.value, r.refined.value) << ToString(q.kind());
     EXPECT_LE(r.refined.value, r.exact.upper_bound) << ToString(q.kind());
     EXPECT_LE(r.refined.value, r.peak.value * (1.0 + 1e-12));
-    EXPECT_FALSE(r.grid.is_exact);
-    EXPECT_FALSE(r.refined.is_exact);
-    EXPECT_EQ(r.refined.bound, "lower_bound");
-    EXPECT_TRUE(r.peak.is_exact);
-    EXPECT_EQ(r.peak.bound, "exact");
+    EXPECT_FALSE(r.grid.is_exact());
+    EXPECT_FALSE(r.refined.is_exact());
+    EXPECT_EQ(r.refined.bound, robustness::PeakBound::kLowerBound);
+    EXPECT_TRUE(r.peak.is_exact());
+    EXPECT_EQ(r.peak.bound, robustness::PeakBound::kExact);
     EXPECT_GT(r.grid.points, 0);
     EXPECT_GT(r.refined.points, r.grid.points);
   }
@@ -95,7 +95,7 @@ TEST(PeakSearch, AFirstOrderLagReachesItsNormOnlyThroughTheExactCheck) {
   EXPECT_GT(r.refined.frequency_rad_s, 0.0);
   EXPECT_EQ(r.peak.value, 1.0);
   EXPECT_EQ(r.peak.frequency_rad_s, 0.0);
-  EXPECT_TRUE(r.peak.is_exact);
+  EXPECT_TRUE(r.peak.is_exact());
 }
 
 TEST(PeakSearch, APeakAtInfinityIsCertifiedAsTheFeedthrough) {

@@ -18,6 +18,8 @@
 // closed-loop eigenvalues) and the condition estimate, as a user's call does.
 #include <benchmark/benchmark.h>
 
+#include "galata/core/linear_algebra_provider.hpp"
+
 #include <random>
 #include <vector>
 
@@ -147,4 +149,12 @@ BENCHMARK(BM_HamiltonianSchur)->Args({150, 0})->Args({300, 0})->Unit(benchmark::
 }  // namespace
 }  // namespace galata::riccati
 
-BENCHMARK_MAIN();
+// The provider every figure above was measured on, in the console header and the JSON context.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("lapack_blas", galata::CurrentLinearAlgebraProvider().name);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

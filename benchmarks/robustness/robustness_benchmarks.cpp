@@ -6,6 +6,8 @@
 //   2000-point frequency response of a 200-state SISO system: < 100 ms
 #include <benchmark/benchmark.h>
 
+#include "galata/core/linear_algebra_provider.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <random>
@@ -155,4 +157,12 @@ BENCHMARK(BM_DesignRoutePeakSearch)->Arg(10)->Arg(50)->Unit(benchmark::kMillisec
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The provider every figure above was measured on, in the console header and the JSON context.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("lapack_blas", galata::CurrentLinearAlgebraProvider().name);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

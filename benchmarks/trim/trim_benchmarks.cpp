@@ -6,7 +6,11 @@
 //   BM_TrimIpoptJacobian/<case>/<exact>  Ipopt on every trim catalogue case with Richardson
 //                                  differences (0) or the program's exact Jacobian (1):
 //                                  counters solver_iterations, evaluations, trimmed
+//   BM_TrimIpoptKkt/<case>/<mumps> Ipopt's KKT systems by galata's dense LDL' through the MA27
+//                                  hook (0) or by MUMPS (1), ADR 0009
 #include <benchmark/benchmark.h>
+
+#include "galata/core/linear_algebra_provider.hpp"
 
 #include <random>
 
@@ -171,6 +175,22 @@ void BM_TrimIpoptJacobian(benchmark::State& state) {
   state.counters["evaluations"] = t.solve.evaluations;
   state.counters["trimmed"] = t.trimmed();
 }
+void BM_TrimIpoptKkt(benchmark::State& state) {
+  static const std::vector<TrimCase> cases = TrimCatalogue(Nt33a());
+  const TrimCase& c = cases.at(static_cast<std::size_t>(state.range(0)));
+  SolverOptions o;
+  if (state.range(1) == 1) o.ipopt_options = {{"linear_solver", std::string("mumps")}};
+  TrimResult t;
+  for (auto _ : state) {
+    t = Trim(Nt33a(), c.problem, SolverId::kIpopt, o);
+    benchmark::DoNotOptimize(t);
+  }
+  state.SetLabel(c.name + (state.range(1) == 1 ? ", MUMPS" : ", dense LDL' (MA27 hook)"));
+  state.counters["solver_iterations"] = t.solve.iterations;
+  state.counters["trimmed"] = t.trimmed();
+}
+BENCHMARK(BM_TrimIpoptKkt)->ArgsProduct({{0, 5, 10, 11}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_TrimIpoptJacobian)
     ->ArgsProduct({benchmark::CreateDenseRange(0, static_cast<int>(TrimCatalogue(Nt33a()).size()) - 1, 1), {0, 1}})
     ->Unit(benchmark::kMicrosecond);
@@ -178,4 +198,12 @@ BENCHMARK(BM_TrimIpoptJacobian)
 }  // namespace
 }  // namespace galata
 
-BENCHMARK_MAIN();
+// The provider every figure above was measured on, in the console header and the JSON context.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("lapack_blas", galata::CurrentLinearAlgebraProvider().name);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

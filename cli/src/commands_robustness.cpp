@@ -391,13 +391,13 @@ Command AttachSigma(CLI::App& parent) {
               if (csv)
                 out << "," << ToString(peak.exact.status) << "," << CsvNum(certified ? peak.peak.value : std::nan("")) << ","
                     << CsvNum(certified ? peak.peak.frequency_rad_s : std::nan("")) << "," << peak.peak.method << ","
-                    << peak.peak.bound;
+                    << ToString(peak.peak.bound);
               out << "\n";
             }
             if (f == Format::kTable) {
               if (certified)
                 out << "peak sigma_max: " << Num(peak.peak.value, 12) << " at " << Freq(peak.peak.frequency_rad_s, 10) << " rad/s ("
-                    << peak.peak.method << ", " << peak.peak.bound << "); grid " << Num(peak.grid.value, 12) << ", refined "
+                    << peak.peak.method << ", " << ToString(peak.peak.bound) << "); grid " << Num(peak.grid.value, 12) << ", refined "
                     << Num(peak.refined.value, 12) << "\n";
               else
                 out << "peak sigma_max: not certified (" << PeakFailure(peak) << "); grid " << Num(peak.grid.value, 12)

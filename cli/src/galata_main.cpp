@@ -3,15 +3,16 @@
 #include <iostream>
 
 #include "capabilities.hpp"
-#include "galata/robustness/linear_algebra_provider.hpp"
+#include "galata/core/linear_algebra_provider.hpp"
 #include "version.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata::cli;
   CLI::App app("galata: aircraft trim and control-loop robustness analysis, every result with its evidence", "galata");
-  const galata::robustness::LinearAlgebraProvider la = galata::robustness::CurrentLinearAlgebraProvider();
-  app.set_version_flag("--version", std::string("galata ") + Version() + " (git " + GitRevision() + ")\nLAPACK: " + la.lapack +
-                                        "\nBLAS: " + la.blas);
+  const galata::LinearAlgebraProvider la = galata::CurrentLinearAlgebraProvider();
+  app.set_version_flag("--version", std::string("galata ") + Version() + " (git " + GitRevision() + ")\nLAPACK and BLAS: " +
+                                        la.name + "\nLAPACK: " + la.lapack + " (interface " + la.lapack_interface +
+                                        ")\nBLAS: " + la.blas);
   app.add_flag("--omit-timing", Globals().omit_timing,
                "Leave wall-clock times out of the output, so that runs compare byte for byte");
   app.require_subcommand(1);

@@ -99,7 +99,14 @@ TEST(DeterminismTier2, TheReferenceLapackAgreesWithTheDefaultProviderWithinTheBo
   const Output v = RunCommand(preload + Galata() + " --version");
   ASSERT_NE(v.out.find("LAPACK: " + dir + "lapack/"), std::string::npos) << v.out;
   ASSERT_NE(v.out.find("BLAS: " + dir + "blas/"), std::string::npos) << v.out;
-  ExpectAgreement("default vs reference LAPACK", ProbeCommands(Galata(), GalataTrim()), "",
+  ASSERT_NE(v.out.find("LAPACK and BLAS: reference LAPACK 3."), std::string::npos) << v.out;
+  // The default is the pinned provider (ADR 0007): the one the committed documents were made on.
+  const Output d = RunCommand(Galata() + " --version");
+  ASSERT_NE(d.out.find("LAPACK and BLAS: ATLAS 3."), std::string::npos)
+      << "the default provider is not ATLAS: run scripts/install-deps.sh (ADR 0007)\n" << d.out;
+  ::testing::Test::RecordProperty("default_provider", "ATLAS");
+  ::testing::Test::RecordProperty("second_provider", "reference LAPACK");
+  ExpectAgreement("ATLAS (the pinned default) vs reference LAPACK", ProbeCommands(Galata(), GalataTrim()), "",
                   ProbeCommands(Galata(), GalataTrim()), preload);
 }
 

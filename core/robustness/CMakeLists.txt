@@ -5,7 +5,6 @@ add_library(galata_robustness
   src/lapack_eigen.cpp
   src/checks.cpp
   src/stability.cpp
-  src/linear_algebra_provider.cpp
   src/frequency_evaluator.cpp
   src/frequency_response.cpp
   src/frequency_grid.cpp

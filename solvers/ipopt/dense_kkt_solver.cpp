@@ -1,6 +1,7 @@
 #include "dense_kkt_solver.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -11,6 +12,8 @@
 
 namespace galata::ipopt_detail {
 namespace {
+
+std::atomic<long long> factorizations{0};
 
 // IW holds [offset of the dense factor in A, n, spare, pivots...].
 constexpr int kIwHeader = 3;
@@ -55,6 +58,7 @@ void DenseMa27Ad(int* n, int* nz, const int* irn, const int* icn, int*, int*, in
 
 void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw,
                  int* liw, int*, int*, int* maxfrt, int*, int*, double*, int* info) {
+  factorizations.fetch_add(1, std::memory_order_relaxed);
   ClearInfo(info);
   const int order = *n;
   const long long needed = *nz + static_cast<long long>(order) * (order + 1) + WorkspaceLength(order);
@@ -157,6 +161,8 @@ void DenseMa27Cd(int* n, double* a, int*, int* iw, int*, double*, int*, double* 
   LAPACKE_dsytrs_work(LAPACK_COL_MAJOR, 'L', order, 1, f, order, iw + kIwHeader, rhs, order);
   for (int i = 0; i < order; ++i) rhs[i] *= scale[i];
 }
+
+long long DenseKktFactorizations() { return factorizations.load(std::memory_order_relaxed); }
 
 void RegisterDenseKktSolverWithIpopt() {
   static std::once_flag once;

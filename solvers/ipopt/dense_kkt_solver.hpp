@@ -27,7 +27,12 @@ void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int
 void DenseMa27Cd(int* n, double* a, int* la, int* iw, int* liw, double* w, int* maxfrt,
                  double* rhs, int* iw1, int* nsteps, int* icntl, double* info);
 
-// Installs the functions above as Ipopt's MA27 (once per process; thread-safe).
+// Installs the functions above as Ipopt's MA27 (once per process; thread-safe). The effect is
+// process-wide: any Ipopt in the process that asks for linear_solver ma27 gets this solver
+// (ADR 0009); Ipopt's default, MUMPS, is untouched.
 void RegisterDenseKktSolverWithIpopt();
+
+// Factorizations done so far in this process (DenseMa27Bd calls), for tests and diagnostics.
+long long DenseKktFactorizations();
 
 }  // namespace galata::ipopt_detail

@@ -510,7 +510,7 @@ std::vector<Case> RobustnessCases() {
         f.push_back({name + ": after NLopt", Sig(r.refined.value, 12), Sig(exact, 12),
                      "lower bound, relative shortfall " + Sig(Rel(r.refined.value, exact), 2)});
         f.push_back({name + ": level-set check", Sig(r.peak.value, 12), Sig(exact, 12),
-                     std::string(r.peak.is_exact ? "exact" : "not certified") + ", relative error " +
+                     std::string(r.peak.is_exact() ? "exact" : "not certified") + ", relative error " +
                          Sig(Rel(r.peak.value, exact), 2)});
       };
       stages("resonance w_n = 5.3, zeta = 0.01", rb::PeakQuantity::SigmaMax(Companion({28.09}, {1.0, 0.106, 28.09})),

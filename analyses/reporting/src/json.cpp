@@ -55,7 +55,7 @@ nlohmann::json ToJson(const robustness::HinfNormResult& r) {
 nlohmann::json ToJson(const robustness::Peak& p) {
   return {{"status", ToString(p.status)},       {"value", JsonNumber(p.value)},
           {"frequency_rad_s", JsonNumber(p.frequency_rad_s)}, {"method", p.method},
-          {"bound", p.bound},                   {"is_exact", p.is_exact},
+          {"bound", ToString(p.bound)},         {"is_exact", p.is_exact()},
           {"band_rad_s", {p.band_low_rad_s, JsonNumber(p.band_high_rad_s)}},
           {"points", p.points}};
 }

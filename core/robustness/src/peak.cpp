@@ -27,6 +27,8 @@ Peak GridPeak(const PeakQuantity& quantity, const FrequencyGrid& grid,
   return peak;
 }
 
+const char* ToString(PeakBound bound) { return bound == PeakBound::kExact ? "exact" : "lower_bound"; }
+
 Peak PeakFromExact(const HinfNormResult& exact) {
   Peak peak;
   peak.status = exact.status;
@@ -39,8 +41,7 @@ Peak PeakFromExact(const HinfNormResult& exact) {
   if (exact.status == AnalysisStatus::kConverged) {
     peak.value = exact.norm;
     peak.frequency_rad_s = exact.frequency_rad_s;
-    peak.is_exact = true;
-    peak.bound = "exact";
+    peak.bound = PeakBound::kExact;
   } else {
     peak.value = exact.lower_bound;
     peak.frequency_rad_s = exact.frequency_rad_s;

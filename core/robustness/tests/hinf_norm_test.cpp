@@ -184,14 +184,15 @@ TEST(GridPeak, IsALowerBoundThatNoLogarithmicGridLiftsToTheNormOfALag) {
     o.low_rad_s = low;
     o.high_rad_s = 1e2;
     const Peak p = GridPeak(q, MakeFrequencyGrid(g, o));
-    EXPECT_FALSE(p.is_exact);
-    EXPECT_EQ(p.bound, "lower_bound");
+    EXPECT_FALSE(p.is_exact());
+    EXPECT_EQ(p.bound, PeakBound::kLowerBound);
     EXPECT_LT(p.value, 1.0);
     EXPECT_GT(p.value, previous);  // climbs towards the norm from below
     previous = p.value;
   }
   const Peak exact = PeakFromExact(HinfNorm(g));
-  EXPECT_TRUE(exact.is_exact);
+  EXPECT_TRUE(exact.is_exact());
+  EXPECT_EQ(exact.bound, PeakBound::kExact);
   EXPECT_EQ(exact.value, 1.0);
 }
 

@@ -13,18 +13,23 @@
 
 namespace galata::robustness {
 
+// What a reported peak is: the supremum itself (certified by the level-set check), or a value
+// the gain really takes, below the supremum or equal to it.
+enum class PeakBound { kLowerBound, kExact };
+const char* ToString(PeakBound bound);  // "lower_bound", "exact"
+
 struct Peak {
   AnalysisStatus status = AnalysisStatus::kNotRun;
   double value = std::numeric_limits<double>::quiet_NaN();
   double frequency_rad_s = std::numeric_limits<double>::quiet_NaN();
   std::string method;                 // "grid", "grid+local", "level_set/..."
-  bool is_exact = false;              // certified by the level-set check
-  std::string bound = "lower_bound";  // "lower_bound" or "exact"
+  PeakBound bound = PeakBound::kLowerBound;
   double band_low_rad_s = 0.0;        // the band searched
   double band_high_rad_s = 0.0;
   int points = 0;      // frequency-wise evaluations spent
   int iterations = 0;  // level-set steps, when exact
   double relative_tolerance = std::numeric_limits<double>::quiet_NaN();  // when exact
+  bool is_exact() const { return bound == PeakBound::kExact; }
 };
 
 // The maximum over the grid's points: a lower bound. `values`, if given, receives the value
