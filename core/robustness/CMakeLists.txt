@@ -37,6 +37,7 @@ if(GALATA_BUILD_TESTS)
     SOURCES tests/frequency_response_test.cpp tests/level_set_test.cpp tests/margins_test.cpp
             tests/disk_margin_test.cpp tests/hinf_norm_test.cpp tests/sensitivity_test.cpp
             tests/singular_values_test.cpp tests/extreme_loops_test.cpp
+            tests/thread_safety_test.cpp
     LIBS galata_robustness_test_systems)
   galata_add_test(NAME galata_robustness_property_tests LABEL property
     SOURCES tests/robustness_property_test.cpp

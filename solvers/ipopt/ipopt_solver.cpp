@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -77,6 +78,26 @@ using Ipopt::Number;
 
 constexpr double kIpoptInfinity = 1e20;
 constexpr int kMaxDifferencedHessian = 60;
+
+// Every Ipopt solve in the process holds this lock. The sequential MUMPS behind Ipopt 3.11.9
+// keeps Fortran module data, Ipopt's MUMPS interface an unguarded static instance count and its
+// HSL loader global function pointers; a native linear_solver option or a KKT matrix beyond
+// kDenseKktMaxOrder reaches them. The dense path is serialised too: that rests on no audit of
+// every path through Ipopt (docs/adr/0006-thread-safety.md).
+std::mutex& IpoptProcessLock() {
+  static std::mutex lock;
+  return lock;
+}
+
+// A thread's IpoptApplication. It keeps the last solve's objects, a MUMPS instance among them,
+// until it is destroyed at the thread's exit, which is therefore done under the lock too.
+struct ThreadApplication {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  ~ThreadApplication() {
+    const std::lock_guard<std::mutex> serialised(IpoptProcessLock());
+    app = nullptr;
+  }
+};
 
 class ProgramNlp final : public Ipopt::TNLP {
  public:
@@ -228,9 +249,11 @@ class IpoptSolver final : public Solver {
     return {};
   }
   SolveResult Run(const Program& p, const SolverOptions& options) const override {
+    const std::lock_guard<std::mutex> serialised(IpoptProcessLock());
     // Creating an IpoptApplication registers every option Ipopt has and costs milliseconds;
     // one per thread is reused, with every option this adaptor relies on set on each call.
-    thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    thread_local ThreadApplication thread_application;
+    const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = thread_application.app;
     app->Options()->clear();
     auto& o = *app->Options();
     o.SetIntegerValue("print_level", 0);

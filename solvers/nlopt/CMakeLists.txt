@@ -25,5 +25,6 @@ target_link_libraries(galata_solver_nlopt
 if(GALATA_BUILD_TESTS)
   galata_add_test(NAME galata_solver_nlopt_unit_tests LABEL unit
     SOURCES tests/nlopt_status_test.cpp tests/local_maximize_test.cpp tests/peak_search_test.cpp
+            tests/thread_safety_test.cpp
     LIBS galata::solver_nlopt ${_galata_nlopt_target})
 endif()

@@ -158,6 +158,34 @@ Complex Divide(double nr, double ni, double dr, double di) {
 
 }  // namespace
 
+// Solve's right-hand sides and workspace, one per call so that concurrent calls never share
+// them, in one allocation (its cost: docs/adr/0006-thread-safety.md). Every entry is written
+// before it is read, so a fresh buffer gives the bits a reused one gave. Each array starts at
+// an even offset, so that rr and ri, which Eigen reads, keep the 16-byte alignment malloc gave
+// the vectors they replace.
+struct FrequencyEvaluator::Scratch {
+  Scratch(int n, int columns)
+      : rhs(Even(static_cast<std::size_t>(n) * static_cast<std::size_t>(columns))),
+        column(Even(static_cast<std::size_t>(n))),
+        buffer(2 * rhs + 7 * column, 0.0) {}
+  Scratch(const Scratch&) = delete;  // the pointers below point into `buffer`
+  Scratch& operator=(const Scratch&) = delete;
+  static std::size_t Even(std::size_t size) { return size + size % 2; }
+  double* At(std::size_t offset) { return buffer.data() + offset; }
+
+  const std::size_t rhs, column;
+  std::vector<double> buffer;
+  // Z's real and imaginary parts, columns of n (R on entry).
+  double* const rr = At(0);
+  double* const ri = At(rhs);
+  // The two active columns of L (real, imaginary), the multipliers and the pivot swaps.
+  double* const active[2][2] = {{At(2 * rhs), At(2 * rhs + column)},
+                                {At(2 * rhs + 2 * column), At(2 * rhs + 3 * column)}};
+  double* const lr = At(2 * rhs + 4 * column);
+  double* const li = At(2 * rhs + 5 * column);
+  double* const swapped = At(2 * rhs + 6 * column);  // 1 where the pivot swapped columns
+};
+
 FrequencyEvaluator::FrequencyEvaluator(const StateSpace& system, bool balance) {
   detail::ValidateSystem(system, "FrequencyEvaluator");
   sample_time_s_ = system.sample_time_s;
@@ -212,11 +240,6 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& system, bool balance) {
     c_ = c;
   }
   h_rows_ = h_.transpose();
-  for (auto& pair : active_)
-    for (auto& v : pair) v.resize(static_cast<std::size_t>(n));
-  lr_.resize(static_cast<std::size_t>(n));
-  li_.resize(static_cast<std::size_t>(n));
-  swapped_.resize(static_cast<std::size_t>(n));
 }
 
 double FrequencyEvaluator::nyquist_rad_s() const {
@@ -242,16 +265,21 @@ std::complex<double> FrequencyEvaluator::ToWorkingPoint(std::complex<double> poi
   return is_discrete() ? point - 1.0 : point / frequency_scale_;
 }
 
-bool FrequencyEvaluator::Solve(std::complex<double> point, std::vector<double>& rr,
-                               std::vector<double>& ri, int columns) const {
+bool FrequencyEvaluator::Solve(std::complex<double> point, int columns, Scratch& scratch) const {
   const int n = num_states();
   if (n == 0) return true;
+  double* const rr = scratch.rr;
+  double* const ri = scratch.ri;
+  const auto& active = scratch.active;
+  double* const mult_r = scratch.lr;
+  double* const mult_i = scratch.li;
+  double* const swapped = scratch.swapped;
   const double pr = point.real(), pi = point.imag();
   const double* ht = h_rows_.data();
   int cur = 0;
   {
-    double* ar = active_[0][0].data();
-    double* ai = active_[0][1].data();
+    double* ar = active[0][0];
+    double* ai = active[0][1];
     for (int i = 0; i < n; ++i) {
       ar[i] = -ht[i];
       ai[i] = 0.0;
@@ -261,10 +289,10 @@ bool FrequencyEvaluator::Solve(std::complex<double> point, std::vector<double>& 
   }
   bool singular = false;
   for (int k = 0; k < n - 1; ++k) {
-    const double* ar = active_[cur][0].data();
-    const double* ai = active_[cur][1].data();
-    double* nr = active_[1 - cur][0].data();
-    double* ni = active_[1 - cur][1].data();
+    const double* ar = active[cur][0];
+    const double* ai = active[cur][1];
+    double* nr = active[1 - cur][0];
+    double* ni = active[1 - cur][1];
     const double* next = ht + static_cast<std::ptrdiff_t>(k + 1) * n;  // -(column k+1 of M)
     const double sup = -next[k];
     const double ur = ar[k], ui = ai[k];
@@ -274,19 +302,19 @@ bool FrequencyEvaluator::Solve(std::complex<double> point, std::vector<double>& 
     if (!swap) {
       if (ur == 0.0 && ui == 0.0) singular = true;
       const Complex l = singular ? Complex(0.0, 0.0) : Divide(sup, 0.0, ur, ui);
-      lr_[sk] = l.real();
-      li_[sk] = l.imag();
-      swapped_[sk] = 0;
+      mult_r[sk] = l.real();
+      mult_i[sk] = l.imag();
+      swapped[sk] = 0.0;
       if (columns == 1) {
         const Complex v = Divide(rr[sk], ri[sk], ur, ui);
         rr[sk] = v.real();
         ri[sk] = v.imag();
         KeepFused(len, next + i0, ar + i0, ai + i0, nr + i0, ni + i0, l.real(), l.imag(), v.real(),
-                  v.imag(), rr.data() + i0, ri.data() + i0);
+                  v.imag(), rr + i0, ri + i0);
       } else {
         for (int j = 0; j < columns; ++j) {
-          double* r = rr.data() + static_cast<std::ptrdiff_t>(j) * n;
-          double* s = ri.data() + static_cast<std::ptrdiff_t>(j) * n;
+          double* r = rr + static_cast<std::ptrdiff_t>(j) * n;
+          double* s = ri + static_cast<std::ptrdiff_t>(j) * n;
           const Complex v = Divide(r[k], s[k], ur, ui);
           r[k] = v.real();
           s[k] = v.imag();
@@ -298,21 +326,21 @@ bool FrequencyEvaluator::Solve(std::complex<double> point, std::vector<double>& 
       ni[i0] += pi;
     } else {
       const double lr = ur / sup, li = ui / sup;
-      lr_[sk] = lr;
-      li_[sk] = li;
-      swapped_[sk] = 1;
+      mult_r[sk] = lr;
+      mult_i[sk] = li;
+      swapped[sk] = 1.0;
       if (columns == 1) {
         const double vr = rr[sk] / sup, vi = ri[sk] / sup;
         rr[sk] = vr;
         ri[sk] = vi;
         SwapFused(len, next + i0, ar + i0, ai + i0, nr + i0, ni + i0, lr, li, vr, vi,
-                  rr.data() + i0, ri.data() + i0);
+                  rr + i0, ri + i0);
         rr[static_cast<std::size_t>(i0)] -= pr * vr - pi * vi;
         ri[static_cast<std::size_t>(i0)] -= pr * vi + pi * vr;
       } else {
         for (int j = 0; j < columns; ++j) {
-          double* r = rr.data() + static_cast<std::ptrdiff_t>(j) * n;
-          double* s = ri.data() + static_cast<std::ptrdiff_t>(j) * n;
+          double* r = rr + static_cast<std::ptrdiff_t>(j) * n;
+          double* s = ri + static_cast<std::ptrdiff_t>(j) * n;
           const double vr = r[k] / sup, vi = s[k] / sup;
           r[k] = vr;
           s[k] = vi;
@@ -328,23 +356,23 @@ bool FrequencyEvaluator::Solve(std::complex<double> point, std::vector<double>& 
     }
     cur = 1 - cur;
   }
-  const double ur = active_[cur][0][static_cast<std::size_t>(n - 1)];
-  const double ui = active_[cur][1][static_cast<std::size_t>(n - 1)];
+  const double ur = active[cur][0][static_cast<std::size_t>(n - 1)];
+  const double ui = active[cur][1][static_cast<std::size_t>(n - 1)];
   if (ur == 0.0 && ui == 0.0) singular = true;
   if (singular) return false;
   for (int j = 0; j < columns; ++j) {
-    double* r = rr.data() + static_cast<std::ptrdiff_t>(j) * n;
-    double* s = ri.data() + static_cast<std::ptrdiff_t>(j) * n;
+    double* r = rr + static_cast<std::ptrdiff_t>(j) * n;
+    double* s = ri + static_cast<std::ptrdiff_t>(j) * n;
     const Complex v = Divide(r[n - 1], s[n - 1], ur, ui);
     r[n - 1] = v.real();
     s[n - 1] = v.imag();
     // x = E_0 ... E_{n-2} v, applied from the right-most factor.
     for (int k = n - 2; k >= 0; --k) {
       const auto sk = static_cast<std::size_t>(k);
-      const double lr = lr_[sk], li = li_[sk];
+      const double lr = mult_r[sk], li = mult_i[sk];
       r[k] -= lr * r[k + 1] - li * s[k + 1];
       s[k] -= lr * s[k + 1] + li * r[k + 1];
-      if (swapped_[sk]) {
+      if (swapped[sk] != 0.0) {
         std::swap(r[k], r[k + 1]);
         std::swap(s[k], s[k + 1]);
       }
@@ -357,16 +385,15 @@ Eigen::MatrixXcd FrequencyEvaluator::EvaluateReduced(std::complex<double> point)
   const int n = num_states(), p = static_cast<int>(c_.rows()), m = static_cast<int>(b_.cols());
   Eigen::MatrixXcd g = d_.cast<Complex>();
   if (n == 0) return g;
-  rr_.assign(static_cast<std::size_t>(n) * p, 0.0);
-  ri_.assign(static_cast<std::size_t>(n) * p, 0.0);
+  Scratch scratch(n, p);
   for (int j = 0; j < p; ++j)
-    for (int i = 0; i < n; ++i) rr_[static_cast<std::size_t>(j) * n + i] = c_(j, i);
-  if (!Solve(point, rr_, ri_, p)) {
+    for (int i = 0; i < n; ++i) scratch.rr[static_cast<std::size_t>(j) * n + i] = c_(j, i);
+  if (!Solve(point, p, scratch)) {
     g.setConstant(Complex(std::numeric_limits<double>::infinity(), 0.0));
     return g;
   }
   // G_jk = sum_i z_ij B_ik + D_jk with z_j = (pI - H^T)^-1 c_j^T.
-  Eigen::Map<const Eigen::MatrixXd> zr(rr_.data(), n, p), zi(ri_.data(), n, p);
+  Eigen::Map<const Eigen::MatrixXd> zr(scratch.rr, n, p), zi(scratch.ri, n, p);
   g.real() += zr.transpose() * b_;
   g.imag() += zi.transpose() * b_;
   (void)m;
@@ -394,16 +421,15 @@ Eigen::MatrixXcd FrequencyEvaluator::Derivative(double frequency_rad_s) const {
   Eigen::MatrixXcd dg = Eigen::MatrixXcd::Zero(p, m);
   if (n > 0) {
     const Complex point = WorkingPoint(frequency_rad_s);
-    rr_.assign(static_cast<std::size_t>(n) * p, 0.0);
-    ri_.assign(static_cast<std::size_t>(n) * p, 0.0);
+    Scratch scratch(n, p);
     for (int j = 0; j < p; ++j)
-      for (int i = 0; i < n; ++i) rr_[static_cast<std::size_t>(j) * n + i] = c_(j, i);
-    bool ok = Solve(point, rr_, ri_, p);
-    ok = ok && Solve(point, rr_, ri_, p);  // (pI - H^T)^-2 C^T
+      for (int i = 0; i < n; ++i) scratch.rr[static_cast<std::size_t>(j) * n + i] = c_(j, i);
+    bool ok = Solve(point, p, scratch);
+    ok = ok && Solve(point, p, scratch);  // (pI - H^T)^-2 C^T
     if (!ok) {
       dg.setConstant(Complex(std::numeric_limits<double>::infinity(), 0.0));
     } else {
-      Eigen::Map<const Eigen::MatrixXd> zr(rr_.data(), n, p), zi(ri_.data(), n, p);
+      Eigen::Map<const Eigen::MatrixXd> zr(scratch.rr, n, p), zi(scratch.ri, n, p);
       dg.real() = -(zr.transpose() * b_);
       dg.imag() = -(zi.transpose() * b_);
       // Chain rule: dp/domega = j / sigma (continuous) or j Ts z (discrete, p = z - 1).
@@ -416,7 +442,8 @@ Eigen::MatrixXcd FrequencyEvaluator::Derivative(double frequency_rad_s) const {
 }
 
 const StabilityCertificate& FrequencyEvaluator::Stability() const {
-  if (!stability_) {
+  StabilityCache& cache = *stability_;
+  std::call_once(cache.once, [&] {
     // Certified on the balanced working matrix (A / sigma, or the delta form A - I), then
     // brought back to the s- or z-plane.
     StabilityCertificate s = is_discrete() ? CertifyDiscreteStability(working_)
@@ -428,9 +455,9 @@ const StabilityCertificate& FrequencyEvaluator::Stability() const {
       s.decisive_bound *= frequency_scale_;
       s.spectral_abscissa *= frequency_scale_;
     }
-    stability_ = std::move(s);
-  }
-  return *stability_;
+    cache.value = std::move(s);
+  });
+  return *cache.value;
 }
 
 const Eigen::VectorXcd& FrequencyEvaluator::Poles() const { return Stability().poles; }

@@ -2,8 +2,14 @@
 // Evaluation of G(s) = C (sI - A)^-1 B + D at many frequencies, after ONE reduction of A to
 // upper Hessenberg form (A. J. Laub, "Efficient multivariable frequency response
 // computations", IEEE TAC 26(2), 1981): each further frequency costs O(n^2), not O(n^3).
+//
+// Thread-safe: every const member may be called from several threads on one evaluator (the
+// copies of a PeakQuantity share one). The solve's scratch is allocated per call and
+// the poles are certified once under std::call_once (docs/adr/0006-thread-safety.md).
 #include <Eigen/Core>
 #include <complex>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -39,7 +45,7 @@ class FrequencyEvaluator {
   // The value approached as omega -> infinity (continuous: D). Discrete: G at Nyquist.
   Eigen::MatrixXcd ValueAtInfinity() const;
 
-  // Eigenvalues of A, certified for stability (stability.hpp); computed on first use.
+  // Eigenvalues of A, certified for stability (stability.hpp); computed on first use, once.
   const Eigen::VectorXcd& Poles() const;
   const StabilityCertificate& Stability() const;
   // True when the frequency's point lies within a pole's error bound (stability.hpp) of that
@@ -62,9 +68,16 @@ class FrequencyEvaluator {
   std::complex<double> WorkingPoint(double frequency_rad_s) const;
 
  private:
-  // Z = (pI - H^T)^-1 R, columns of R in (rr, ri), overwritten. Returns false if singular.
-  bool Solve(std::complex<double> point, std::vector<double>& rr, std::vector<double>& ri,
-             int columns) const;
+  struct Scratch;  // a call's right-hand sides and workspace (frequency_evaluator.cpp)
+  // The certificate, computed on first use; copies of the evaluator share it.
+  struct StabilityCache {
+    std::once_flag once;
+    std::optional<StabilityCertificate> value;
+  };
+
+  // Z = (pI - H^T)^-1 R, the columns of R in scratch's (rr, ri), overwritten. Returns false
+  // if singular.
+  bool Solve(std::complex<double> point, int columns, Scratch& scratch) const;
   Eigen::MatrixXcd EvaluateReduced(std::complex<double> point) const;
   std::complex<double> ToWorkingPoint(std::complex<double> point) const;
 
@@ -76,10 +89,7 @@ class FrequencyEvaluator {
   Eigen::MatrixXd working_;  // the balanced working matrix before the Hessenberg reduction
   Eigen::MatrixXd h_, b_, c_, d_;
   Eigen::MatrixXd h_rows_;  // H^T stored column-major: column j is row j of H
-  mutable std::optional<StabilityCertificate> stability_;
-  // Scratch for the O(n^2) solve (not thread-safe; the library uses no threads).
-  mutable std::vector<double> active_[2][2], rr_, ri_, lr_, li_;
-  mutable std::vector<char> swapped_;
+  std::shared_ptr<StabilityCache> stability_ = std::make_shared<StabilityCache>();
 };
 
 }  // namespace galata::robustness
