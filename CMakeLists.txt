@@ -17,6 +17,7 @@ option(GALATA_BUILD_FUZZERS "Build the libFuzzer targets" OFF)
 
 include(GNUInstallDirs)
 include(cmake/GalataOptions.cmake)
+include(cmake/GalataLibrary.cmake)
 include(cmake/GalataDependencies.cmake)
 
 if(GALATA_BUILD_TESTS)
@@ -26,7 +27,8 @@ if(GALATA_BUILD_TESTS)
 endif()
 
 # Dependencies point one way: core <- models <- problems <- solvers <- analyses <- {cli,
-# validation, benchmarks, examples}. See DEVELOPERS.md.
+# validation, benchmarks, examples}. See DEVELOPERS.md. Every library is declared through
+# galata_add_library (cmake/GalataLibrary.cmake).
 add_subdirectory(core)
 add_subdirectory(models)
 add_subdirectory(problems)

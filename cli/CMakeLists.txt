@@ -6,24 +6,23 @@ add_custom_target(galata_version_info
   BYPRODUCTS "${GALATA_VERSION_CPP}"
   COMMENT "Recording the git revision")
 
-add_library(galata_cli STATIC
+# The commands, as a library the tools and the CLI's tests link (not installed).
+galata_add_library(NAME galata_cli EXPORT_NAME cli HEADERS_BASE_DIR src INTERNAL
+  SOURCES
   src/cli_common.cpp
   src/commands_core.cpp
   src/commands_flight.cpp
   src/commands_robustness.cpp
   src/commands_riccati.cpp
-  "${GALATA_VERSION_CPP}")
-add_dependencies(galata_cli galata_version_info)
-target_include_directories(galata_cli PUBLIC src)
-target_link_libraries(galata_cli
+  "${GALATA_VERSION_CPP}"
   PUBLIC galata::validation galata::analyses galata::reporting galata::robustness galata::riccati galata::riccati_collections
-         CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE galata::options)
+         CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_dependencies(galata_cli galata_version_info)
 
 add_executable(galata src/galata_main.cpp)
-target_link_libraries(galata PRIVATE galata_cli galata::options)
+target_link_libraries(galata PRIVATE galata::cli galata::options)
 add_executable(galata-trim src/galata_trim_main.cpp)
-target_link_libraries(galata-trim PRIVATE galata_cli galata::options)
+target_link_libraries(galata-trim PRIVATE galata::cli galata::options)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

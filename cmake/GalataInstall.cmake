@@ -1,21 +1,17 @@
-# `cmake --install` puts the libraries, headers, the tools and a galataConfig.cmake in place,
-# so that design studies can `find_package(galata)`.
+# `cmake --install` puts the libraries, their headers, the tools and a galataConfig.cmake in
+# place, so that design studies can `find_package(galata [COMPONENTS ...])`. The libraries are
+# those galata_add_library registered (cmake/GalataLibrary.cmake), each with its own header set;
+# an adaptor's headers belong to no set and are not installed.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS galata_core galata_robustness galata_riccati galata_models galata_problems
-                galata_solvers galata_solver_newton galata_solver_ceres galata_solver_ipopt
-                galata_solver_nlopt galata_dispatch galata_analyses galata_validation
-                galata_riccati_collections galata_options
+get_property(galata_installed_libraries GLOBAL PROPERTY GALATA_INSTALLED_LIBRARIES)
+install(TARGETS ${galata_installed_libraries}
   EXPORT galataTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS galata galata-trim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-foreach(dir core/include models/include problems/include solvers/include solvers/dispatch/include analyses/include
-            validation/include core/robustness/include core/riccati/include validation/riccati/include)
-  install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-endforeach()
 install(FILES "${PROJECT_SOURCE_DIR}/models/nt33a/nt33a-fc1.yaml" "${PROJECT_SOURCE_DIR}/models/nt33a/PROVENANCE.md"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/galata/models/nt33a)
 

@@ -1,4 +1,5 @@
-add_library(galata_core
+galata_add_library(NAME galata_core EXPORT_NAME core HEADERS_BASE_DIR include
+  SOURCES
   src/atmosphere.cpp
   src/frames.cpp
   src/rigid_body.cpp
@@ -9,14 +10,7 @@ add_library(galata_core
   src/format.cpp
   src/state_space.cpp
   src/modal.cpp
-)
-add_library(galata::core ALIAS galata_core)
-set_target_properties(galata_core PROPERTIES EXPORT_NAME core OUTPUT_NAME galata_core)
-target_include_directories(galata_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:galata::options>)
-target_compile_features(galata_core PUBLIC cxx_std_20)
+  PUBLIC Eigen3::Eigen)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(testing)
@@ -26,3 +20,5 @@ endif()
 # Linear-systems analysis, each its own library target on top of galata::core.
 add_subdirectory(robustness)  # galata::robustness: frequency response, margins, H-infinity
 add_subdirectory(riccati)     # galata::riccati: CARE/DARE, Lyapunov/Stein, LQR
+# The CAREX/DAREX benchmark problems, beneath both the benchmarks and the validation suite.
+add_subdirectory(riccati_collections)  # galata::riccati_collections

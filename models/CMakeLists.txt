@@ -1,16 +1,12 @@
 # galata::models: aircraft models (templated physics) and the strict file loaders.
-add_library(galata_models
+galata_add_library(NAME galata_models EXPORT_NAME models HEADERS_BASE_DIR include
+  SOURCES
   src/aircraft_model.cpp
   src/model_file.cpp
   src/yaml_reader.cpp
   src/yaml_document.cpp
-)
-add_library(galata::models ALIAS galata_models)
-set_target_properties(galata_models PROPERTIES EXPORT_NAME models)
-target_include_directories(galata_models PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_models PUBLIC galata::core PRIVATE yaml-cpp $<BUILD_INTERFACE:galata::options>)
+  PUBLIC galata::core
+  PRIVATE yaml-cpp)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,42 +1,36 @@
 # galata::solvers   the interface, the shared status and result, and the verification every
 #                   result passes through (Solve()).
-# galata::solver_*  one adaptor per solver library; only solvers/<name>/ includes its headers.
+# galata::solver_*  one adaptor per solver library; only solvers/<name>/ includes its headers,
+#                   which are private (no file set, never installed).
 # galata::dispatch  the one place a solver is chosen (MakeSolver, by SolverId); the pipeline
 #                   layer (analyses/) links this.
-add_library(galata_solvers src/solve_status.cpp src/solver.cpp)
-add_library(galata::solvers ALIAS galata_solvers)
-set_target_properties(galata_solvers PROPERTIES EXPORT_NAME solvers)
-target_include_directories(galata_solvers PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_solvers PUBLIC galata::problems PRIVATE $<BUILD_INTERFACE:galata::options>)
+galata_add_library(NAME galata_solvers EXPORT_NAME solvers HEADERS_BASE_DIR include
+  SOURCES src/solve_status.cpp src/solver.cpp
+  PUBLIC galata::problems)
 
-add_library(galata_solver_newton newton/newton_solver.cpp)
-set_target_properties(galata_solver_newton PROPERTIES EXPORT_NAME solver_newton)
-target_link_libraries(galata_solver_newton PUBLIC galata::solvers PRIVATE $<BUILD_INTERFACE:galata::options>)
+galata_add_library(NAME galata_solver_newton EXPORT_NAME solver_newton
+  SOURCES newton/newton_solver.cpp
+  PUBLIC galata::solvers)
 
-add_library(galata_solver_ceres ceres/ceres_solver.cpp)
-set_target_properties(galata_solver_ceres PROPERTIES EXPORT_NAME solver_ceres)
-target_link_libraries(galata_solver_ceres PUBLIC galata::solvers PRIVATE Ceres::ceres $<BUILD_INTERFACE:galata::options>)
-
-add_library(galata_solver_ipopt ipopt/ipopt_solver.cpp ipopt/dense_kkt_solver.cpp
-  ipopt/lagrangian_hessian.cpp)
-set_target_properties(galata_solver_ipopt PROPERTIES EXPORT_NAME solver_ipopt)
-target_link_libraries(galata_solver_ipopt PUBLIC galata::solvers PRIVATE PkgConfig::IPOPT PkgConfig::LAPACKE $<BUILD_INTERFACE:galata::options>)
-
-add_library(galata_solver_nlopt nlopt/nlopt_solver.cpp nlopt/local_maximize.cpp nlopt/nlopt_status.cpp)
-set_target_properties(galata_solver_nlopt PROPERTIES EXPORT_NAME solver_nlopt)
-target_link_libraries(galata_solver_nlopt PUBLIC galata::solvers PRIVATE NLopt::nlopt $<BUILD_INTERFACE:galata::options>)
-
-add_library(galata_dispatch dispatch/dispatch.cpp)
-add_library(galata::dispatch ALIAS galata_dispatch)
-set_target_properties(galata_dispatch PROPERTIES EXPORT_NAME dispatch)
-target_include_directories(galata_dispatch PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dispatch/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_dispatch
+galata_add_library(NAME galata_solver_ceres EXPORT_NAME solver_ceres
+  SOURCES ceres/ceres_solver.cpp
   PUBLIC galata::solvers
-  PRIVATE galata_solver_newton galata_solver_ceres galata_solver_ipopt galata_solver_nlopt $<BUILD_INTERFACE:galata::options>)
+  PRIVATE Ceres::ceres)
+
+galata_add_library(NAME galata_solver_ipopt EXPORT_NAME solver_ipopt
+  SOURCES ipopt/ipopt_solver.cpp ipopt/dense_kkt_solver.cpp ipopt/lagrangian_hessian.cpp
+  PUBLIC galata::solvers
+  PRIVATE PkgConfig::IPOPT PkgConfig::LAPACKE)
+
+galata_add_library(NAME galata_solver_nlopt EXPORT_NAME solver_nlopt
+  SOURCES nlopt/nlopt_solver.cpp nlopt/local_maximize.cpp nlopt/nlopt_status.cpp
+  PUBLIC galata::solvers
+  PRIVATE NLopt::nlopt)
+
+galata_add_library(NAME galata_dispatch EXPORT_NAME dispatch HEADERS_BASE_DIR dispatch/include
+  SOURCES dispatch/dispatch.cpp
+  PUBLIC galata::solvers
+  PRIVATE galata::solver_newton galata::solver_ceres galata::solver_ipopt galata::solver_nlopt)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

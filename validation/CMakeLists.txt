@@ -11,9 +11,8 @@ add_custom_command(
   COMMENT "Embedding the reference files"
   VERBATIM)
 
-add_subdirectory(riccati)   # galata::riccati_collections: CAREX/DAREX generators and data
-
-add_library(galata_validation
+galata_add_library(NAME galata_validation EXPORT_NAME validation HEADERS_BASE_DIR include
+  SOURCES
   "${GALATA_REFERENCE_CPP}"
   src/reference_table.cpp
   src/registry.cpp
@@ -30,16 +29,10 @@ add_library(galata_validation
   src/loops.cpp
   src/riccati_by_optimisation.cpp
   src/cases_roadmap.cpp
-)
-add_library(galata::validation ALIAS galata_validation)
-set_target_properties(galata_validation PROPERTIES EXPORT_NAME validation)
-target_include_directories(galata_validation PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_validation
   PUBLIC galata::analyses
-  PRIVATE galata::robustness galata::riccati galata::riccati_collections $<BUILD_INTERFACE:galata::options>)
+  PRIVATE galata::robustness galata::riccati galata::riccati_collections)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)
+  add_subdirectory(riccati/tests)  # the Riccati solvers against galata::riccati_collections
 endif()

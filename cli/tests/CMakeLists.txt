@@ -1,13 +1,14 @@
 # Running the tools from the tests (cli_test_support), compiled once for the executables below.
-add_library(galata_cli_test_support STATIC cli_test_support.cpp)
-target_link_libraries(galata_cli_test_support PUBLIC galata::testing nlohmann_json::nlohmann_json)
+galata_add_library(NAME galata_cli_test_support EXPORT_NAME cli_test_support INTERNAL
+  SOURCES cli_test_support.cpp
+  PUBLIC galata::testing nlohmann_json::nlohmann_json)
 target_compile_definitions(galata_cli_test_support PRIVATE
   GALATA_EXE="$<TARGET_FILE:galata>" GALATA_TRIM_EXE="$<TARGET_FILE:galata-trim>")
 add_dependencies(galata_cli_test_support galata galata-trim)
 
 galata_add_test(NAME galata_cli_integration_tests LABEL integration
   SOURCES cli_test.cpp cli_failures_test.cpp determinism_tier2_test.cpp analyse_test.cpp
-  LIBS galata_cli galata_cli_test_support)
+  LIBS galata::cli galata::cli_test_support)
 # The tier-2 determinism test runs this build's example programs beside another build's.
 target_compile_definitions(galata_cli_integration_tests PRIVATE
   GALATA_EXAMPLES_DIR="$<TARGET_FILE_DIR:nt33a_lateral_mimo>")
@@ -15,11 +16,11 @@ add_dependencies(galata_cli_integration_tests nt33a_trim_and_linearise nt33a_ban
                  nt33a_lateral_mimo)
 galata_add_test(NAME galata_cli_unit_tests LABEL unit
   SOURCES capabilities_test.cpp
-  LIBS galata_cli)
+  LIBS galata::cli)
 # The malformed-input corpus (tests/malformed/) through every command that reads a file.
 galata_add_test(NAME galata_cli_corpus_tests LABEL integration
   SOURCES malformed_corpus_test.cpp
-  LIBS galata_cli_test_support)
+  LIBS galata::cli_test_support)
 target_include_directories(galata_cli_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/malformed)
 target_compile_definitions(galata_cli_corpus_tests PRIVATE
   GALATA_EXE="$<TARGET_FILE:galata>" GALATA_TRIM_EXE="$<TARGET_FILE:galata-trim>")

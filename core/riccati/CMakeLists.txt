@@ -1,6 +1,7 @@
 # galata::riccati: CARE/DARE (ordered Schur / extended-pencil QZ + Newton refinement),
 # Lyapunov/Stein solvers and LQR. LAPACK (through LAPACKE) stays behind src/lapack.hpp.
-add_library(galata_riccati
+galata_add_library(NAME galata_riccati EXPORT_NAME riccati HEADERS_BASE_DIR include
+  SOURCES
   src/status.cpp
   src/input_checks.cpp
   src/lapack.cpp
@@ -19,16 +20,8 @@ add_library(galata_riccati
   src/care.cpp
   src/dare.cpp
   src/lqr.cpp
-)
-add_library(galata::riccati ALIAS galata_riccati)
-set_target_properties(galata_riccati PROPERTIES EXPORT_NAME riccati OUTPUT_NAME galata_riccati)
-target_include_directories(galata_riccati PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_riccati
   PUBLIC galata::core
-  PRIVATE PkgConfig::LAPACKE $<BUILD_INTERFACE:galata::options>)
-target_compile_features(galata_riccati PUBLIC cxx_std_20)
+  PRIVATE PkgConfig::LAPACKE)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,6 +1,7 @@
 # galata::robustness: frequency response, classical and disk margins, singular values,
 # sensitivity peaks and the exact H-infinity norm of linear systems.
-add_library(galata_robustness
+galata_add_library(NAME galata_robustness EXPORT_NAME robustness HEADERS_BASE_DIR include
+  SOURCES
   src/status.cpp
   src/lapack_eigen.cpp
   src/checks.cpp
@@ -18,34 +19,28 @@ add_library(galata_robustness
   src/disk_margin.cpp
   src/sensitivity.cpp
   src/singular_values.cpp
-)
-add_library(galata::robustness ALIAS galata_robustness)
-set_target_properties(galata_robustness PROPERTIES EXPORT_NAME robustness OUTPUT_NAME galata_robustness)
-target_include_directories(galata_robustness PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(galata_robustness
   PUBLIC galata::core
-  PRIVATE PkgConfig::LAPACKE $<BUILD_INTERFACE:galata::options>)
+  PRIVATE PkgConfig::LAPACKE)
 
 if(GALATA_BUILD_TESTS)
   # The shared test systems, compiled once (an Eigen eigen- and LU-solver instantiation that
   # costs about a minute per copy under the sanitizers).
-  add_library(galata_robustness_test_systems STATIC tests/test_systems.cpp)
-  target_link_libraries(galata_robustness_test_systems PUBLIC galata::robustness)
+  galata_add_library(NAME galata_robustness_test_systems EXPORT_NAME robustness_test_systems INTERNAL
+    SOURCES tests/test_systems.cpp
+    PUBLIC galata::robustness)
   galata_add_test(NAME galata_robustness_unit_tests LABEL unit
     SOURCES tests/frequency_response_test.cpp tests/level_set_test.cpp tests/margins_test.cpp
             tests/disk_margin_test.cpp tests/hinf_norm_test.cpp tests/sensitivity_test.cpp
             tests/singular_values_test.cpp tests/extreme_loops_test.cpp
-    LIBS galata_robustness_test_systems)
+    LIBS galata::robustness_test_systems)
   galata_add_test(NAME galata_robustness_property_tests LABEL property
     SOURCES tests/robustness_property_test.cpp
-    LIBS galata_robustness_test_systems)
+    LIBS galata::robustness_test_systems)
   galata_add_test(NAME galata_robustness_validation_tests LABEL validation
     SOURCES tests/seiler2020_validation_test.cpp tests/skogestad2005_validation_test.cpp
             tests/reference_table.cpp
-    LIBS galata_robustness_test_systems)
+    LIBS galata::robustness_test_systems)
   galata_add_test(NAME galata_robustness_determinism_tests LABEL determinism
     SOURCES tests/determinism_test.cpp
-    LIBS galata_robustness_test_systems)
+    LIBS galata::robustness_test_systems)
 endif()

@@ -1,5 +1,5 @@
 #pragma once
-// galata's Riccati data files (validation/riccati/data/*.dat): '#' comments, a first line
+// galata's Riccati data files (core/riccati_collections/data/*.dat): '#' comments, a first line
 // 'format galata-riccati-data 1', then blocks
 //   matrix NAME ROWS COLS         followed by ROWS lines of COLS numbers
 //   sparse NAME ROWS COLS COUNT   followed by COUNT lines 'i j value' (1-based)

@@ -22,7 +22,7 @@ TEST(RiccatiDataFile, EmbeddedFilesAreTheFilesInTheSourceTree) {
   const std::vector<std::string> names = EmbeddedDataFileNames();
   EXPECT_EQ(names.size(), 14u);
   for (const std::string& name : names) {
-    const std::string on_disk = ReadSourceFile("validation/riccati/data/" + name);
+    const std::string on_disk = ReadSourceFile("core/riccati_collections/data/" + name);
     ASSERT_FALSE(on_disk.empty()) << name;
     EXPECT_EQ(std::string(EmbeddedDataFile(name)), on_disk) << name;
   }
