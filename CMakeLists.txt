@@ -53,6 +53,8 @@ if(GALATA_BUILD_TESTS)
   endforeach()
   add_test(NAME Registry.EveryCitedTestIsRegistered COMMAND galata_check_cited_tests ${galata_test_paths})
   set_tests_properties(Registry.EveryCitedTestIsRegistered PROPERTIES LABELS validation)
+  # Every library target links alone (with what it declares), built with the rest.
+  add_subdirectory(tests/link_alone)
 endif()
 
 include(cmake/GalataInstall.cmake)
