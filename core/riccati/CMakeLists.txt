@@ -11,6 +11,8 @@ galata_add_library(NAME galata_riccati EXPORT_NAME riccati HEADERS_BASE_DIR incl
   src/scaling.cpp
   src/chord_factor.cpp
   src/subspace.cpp
+  src/pencil_subspace.cpp
+  src/spectral_split.cpp
   src/doubling.cpp
   src/closed_loop.cpp
   src/evidence.cpp

@@ -29,6 +29,16 @@ struct SubspaceResult {
   ChordFactor chord;
 };
 
+// Shared by the routes once the ordered basis [U1; U2] is known: X = U2 (E U1)^-1, the chord
+// factor, and the verdict on the basis' conditioning.
+void FinishSubspace(const Coefficients& c, const Eigen::MatrixXd& basis, double singular_rcond,
+                    SubspaceResult& out);
+struct RealSchur;
+// The ordered stable Schur form of a real matrix whose stability boundary is the imaginary
+// axis; false (with the status and message in out) unless its split is certified.
+bool OrderedStableSchur(const Eigen::MatrixXd& H, Eigen::Index n, double boundary_factor, const char* what,
+                        RealSchur& schur, SubspaceResult& out);
+
 SubspaceResult HamiltonianSubspace(const Coefficients& c, double boundary_factor,
                                    double singular_rcond);
 // QZ route (cayley = false) or Cayley route (cayley = true, DARE only; returns

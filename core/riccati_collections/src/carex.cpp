@@ -17,17 +17,10 @@ namespace galata::riccati {
 namespace detail {
 
 BenchmarkExample Start(int group, int number, const std::string& title) {
-  BenchmarkExample e;
-  e.collection = Collection::kCarex;
-  e.group = group;
-  e.number = number;
-  e.title = title;
-  return e;
+  return StartExample(Collection::kCarex, group, number, title);
 }
 
-void Reject(const std::string& id, const std::string& why) {
-  throw std::invalid_argument(std::string(kCarexFunction) + ": example " + id + ": " + why);
-}
+void Reject(const std::string& id, const std::string& why) { RejectExample(kCarexFunction, id, why); }
 
 void NoParameters(const std::string& id, const ExampleParameters& p) {
   if (!p.values.empty() || p.size != 0) Reject(id, "takes no parameters");

@@ -19,17 +19,10 @@ using Eigen::MatrixXd;
 constexpr const char* kFunction = "MakeDarex";
 
 BenchmarkExample Start(int group, int number, const std::string& title) {
-  BenchmarkExample e;
-  e.collection = Collection::kDarex;
-  e.group = group;
-  e.number = number;
-  e.title = title;
-  return e;
+  return detail::StartExample(Collection::kDarex, group, number, title);
 }
 
-[[noreturn]] void Reject(const std::string& id, const std::string& why) {
-  throw std::invalid_argument(std::string(kFunction) + ": example " + id + ": " + why);
-}
+[[noreturn]] void Reject(const std::string& id, const std::string& why) { detail::RejectExample(kFunction, id, why); }
 
 MatrixXd Diagonal(std::initializer_list<double> values) {
   MatrixXd D = MatrixXd::Zero(static_cast<Eigen::Index>(values.size()),

@@ -38,6 +38,19 @@ std::string BenchmarkExample::Identifier() const {
 
 namespace detail {
 
+BenchmarkExample StartExample(Collection collection, int group, int number, const std::string& title) {
+  BenchmarkExample e;
+  e.collection = collection;
+  e.group = group;
+  e.number = number;
+  e.title = title;
+  return e;
+}
+
+void RejectExample(const char* function, const std::string& id, const std::string& why) {
+  throw std::invalid_argument(std::string(function) + ": example " + id + ": " + why);
+}
+
 Eigen::MatrixXd SymmetricFromLower(const Eigen::MatrixXd& M) {
   Eigen::MatrixXd S = M.triangularView<Eigen::Lower>();
   S.triangularView<Eigen::StrictlyUpper>() = M.transpose().triangularView<Eigen::StrictlyUpper>();

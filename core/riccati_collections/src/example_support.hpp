@@ -10,6 +10,13 @@
 
 namespace galata::riccati::detail {
 
+// A new example of a collection, with its group, number and title; the rest is filled in by
+// its generator.
+BenchmarkExample StartExample(Collection collection, int group, int number, const std::string& title);
+
+// The refusal of a generator (std::invalid_argument naming the function and the example).
+[[noreturn]] void RejectExample(const char* function, const std::string& id, const std::string& why);
+
 // 1-based element access, as the Fortran definitions are written.
 inline double& At(Eigen::MatrixXd& M, int i, int j) { return M(i - 1, j - 1); }
 
