@@ -11,6 +11,7 @@ galata_add_library(NAME galata_core EXPORT_NAME core HEADERS_BASE_DIR include
   src/state_space.cpp
   src/modal.cpp
   src/linear_algebra_provider.cpp
+  src/evidence.cpp
   PUBLIC Eigen3::Eigen)
 
 if(GALATA_BUILD_TESTS)

@@ -59,7 +59,7 @@ FlightConditionAnalysis AnalyseFlightCondition(const AircraftModel& model, const
                                                const PointAnalysisOptions& options) {
   FlightConditionAnalysis r;
   r.trim = Trim(model, condition, options.solver, options.solver_options);
-  if (!r.trim.trimmed()) {
+  if (!r.trim.ok()) {
     r.status = PointStatus::kNotTrimmed;
     r.message = "did not trim with " + std::string(ToString(options.solver)) + ": " + ToString(r.trim.solve.status) + ": " + r.trim.solve.message;
     return r;

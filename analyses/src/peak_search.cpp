@@ -88,7 +88,7 @@ PeakSearchResult SearchPeak(const robustness::PeakQuantity& quantity,
     r.solve = Solve(p, SolverId::kNlopt, solver_options);
     r.frequency_rad_s = std::pow(10.0, r.solve.last_iterate(0));
     r.value = -r.solve.objective;
-    out.refined.points += r.solve.evaluations;
+    out.refined.evaluations += r.solve.evaluations;
     // Whatever the local search's status, its best value was really taken: a valid bound.
     if (r.value > out.refined.value) {
       out.refined.value = r.value;

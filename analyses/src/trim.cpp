@@ -16,7 +16,7 @@ TrimResult Trim(const AircraftModel& model, const TrimProblem& problem, SolverId
   if (t.solve.last_iterate.size() == program.num_variables() &&
       !program.equations->Evaluate(t.solve.last_iterate.data(), t.equation_values.data()))
     t.equation_values.setConstant(std::numeric_limits<double>::quiet_NaN());
-  if (t.solve.converged())
+  if (t.solve.ok())
     t.point = MakeTrimPoint(model, problem, ExpandTrimSolution(model, problem, *t.solve.solution));
   return t;
 }

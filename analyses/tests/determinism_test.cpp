@@ -15,7 +15,7 @@ TEST(Determinism, TrimAndLinearisationAreBitIdenticalAcrossRepeats) {
   for (SolverId solver : EquationSolvers()) {
     const TrimProblem p = TrimProblem::Make(m, Manoeuvre::kTurnByBank, 0.0, 70.0, 0.0, 0.3);
     const TrimResult a = Trim(m, p, solver), b = Trim(m, p, solver);
-    ASSERT_TRUE(a.trimmed() && b.trimmed()) << solver;
+    ASSERT_TRUE(a.ok() && b.ok()) << solver;
     EXPECT_EQ(std::memcmp(a.point->z.data(), b.point->z.data(), sizeof(a.point->z)), 0) << solver;
     for (auto method : {LinearizationMethod::kAutodiff, LinearizationMethod::kCentralDifference}) {
       const Linearization la = Linearize(m, FlightStateAt(*a.point), FlightInputsAt(*a.point), method);

@@ -30,7 +30,7 @@ TEST(PointPipeline, EveryStepEqualsTheStepChainedByHand) {
   ASSERT_TRUE(r.ok()) << r.message;
 
   const TrimResult t = Trim(Nt33a(), Level(), SolverId::kCeres);
-  ASSERT_TRUE(t.trimmed());
+  ASSERT_TRUE(t.ok());
   EXPECT_EQ(r.trim.point->z, t.point->z);
   const Linearization lin = Linearize(Nt33a(), FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);
   EXPECT_EQ(r.linearization->A, lin.A);

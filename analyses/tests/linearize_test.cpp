@@ -18,7 +18,7 @@ const AircraftModel& Nt33a() {
 TrimPoint LevelTrim() {
   const auto& m = Nt33a();
   const TrimResult t = Trim(m, TrimProblem::Make(m, Manoeuvre::kStraight, 0.0, m.flight_condition.airspeed_m_s, 0.0), SolverId::kNewton);
-  EXPECT_TRUE(t.trimmed());
+  EXPECT_TRUE(t.ok());
   return *t.point;
 }
 
@@ -86,7 +86,7 @@ TEST(Linearize, TheAxesDecoupleAtASymmetricTrim) {
 TEST(Linearize, TheAxesCoupleInATurn) {
   const auto& m = Nt33a();
   const TrimResult t = Trim(m, TrimProblem::Make(m, Manoeuvre::kTurnByBank, 0.0, 70.0, 0.0, 0.5), SolverId::kNewton);
-  ASSERT_TRUE(t.trimmed());
+  ASSERT_TRUE(t.ok());
   const Linearization lin = Linearize(m, FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);
   EXPECT_GT(LongitudinalLateralCoupling(lin), 1e-3);
 }

@@ -67,8 +67,8 @@ TEST(PeakSearch, GridNeverExceedsRefinedNeverExceedsExact) {
     EXPECT_EQ(r.refined.bound, robustness::PeakBound::kLowerBound);
     EXPECT_TRUE(r.peak.is_exact());
     EXPECT_EQ(r.peak.bound, robustness::PeakBound::kExact);
-    EXPECT_GT(r.grid.points, 0);
-    EXPECT_GT(r.refined.points, r.grid.points);
+    EXPECT_GT(r.grid.evaluations, 0);
+    EXPECT_GT(r.refined.evaluations, r.grid.evaluations);
   }
 }
 

@@ -20,7 +20,7 @@ void Append(std::vector<double>& f, const Eigen::MatrixXd& m) { f.insert(f.end()
 std::vector<double> Fingerprint(const FlightConditionAnalysis& r) {
   std::vector<double> f;
   f.push_back(static_cast<double>(r.status));
-  f.push_back(r.trim.solve.residual_norm);
+  f.push_back(r.trim.solve.residual);
   f.push_back(r.trim.solve.iterations);
   if (r.trim.point) f.insert(f.end(), r.trim.point->z.begin(), r.trim.point->z.end());
   if (r.linearization) {

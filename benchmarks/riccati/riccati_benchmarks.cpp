@@ -38,9 +38,9 @@ namespace galata::riccati {
 namespace {
 
 void Report(benchmark::State& state, const RiccatiResult& r) {
-  if (!r.solved()) state.SkipWithError(r.message.c_str());
-  state.counters["normalized_residual"] = r.normalized_residual;
-  state.counters["refinement_steps"] = r.refinement_iterations;
+  if (!r.ok()) state.SkipWithError(r.message.c_str());
+  state.counters["normalized_residual"] = r.residual;
+  state.counters["refinement_steps"] = r.iterations;
   state.counters["condition_estimate"] = r.condition_estimate;
   state.SetLabel(r.method);
 }
@@ -118,10 +118,10 @@ void BM_WeaklyControllableCare(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   // A refusal is this benchmark's expected outcome at n = 300: report it, do not skip.
-  state.counters["normalized_residual"] = r.normalized_residual;
-  state.counters["refinement_steps"] = r.refinement_iterations;
+  state.counters["normalized_residual"] = r.residual;
+  state.counters["refinement_steps"] = r.iterations;
   state.counters["condition_estimate"] = r.condition_estimate;
-  state.counters["solved"] = r.solved() ? 1.0 : 0.0;
+  state.counters["solved"] = r.ok() ? 1.0 : 0.0;
   state.SetLabel(std::string(ToString(r.status)) + "; " + r.method);
 }
 BENCHMARK(BM_WeaklyControllableCare)

@@ -37,7 +37,7 @@ void BM_Trim(benchmark::State& state) {
   int iterations = 0;
   for (auto _ : state) {
     const TrimResult t = Trim(m, p, solver);
-    if (!t.trimmed()) state.SkipWithError("did not trim");
+    if (!t.ok()) state.SkipWithError("did not trim");
     iterations = t.solve.iterations;
     benchmark::DoNotOptimize(t);
   }
@@ -96,7 +96,7 @@ void BM_TrimRobustness(benchmark::State& state) {
     seconds = 0.0;
     for (const auto& p : starts) {
       const TrimResult t = Trim(Nt33a(), p, solver);
-      successes += t.trimmed();
+      successes += t.ok();
       iterations += t.solve.iterations;
       seconds += t.solve.wall_time_s;
     }
@@ -173,7 +173,7 @@ void BM_TrimIpoptJacobian(benchmark::State& state) {
   state.SetLabel(c.name + (o.ipopt_exact_jacobian ? ", exact Jacobian" : ", Richardson differences"));
   state.counters["solver_iterations"] = t.solve.iterations;
   state.counters["evaluations"] = t.solve.evaluations;
-  state.counters["trimmed"] = t.trimmed();
+  state.counters["trimmed"] = t.ok();
 }
 void BM_TrimIpoptKkt(benchmark::State& state) {
   static const std::vector<TrimCase> cases = TrimCatalogue(Nt33a());
@@ -187,7 +187,7 @@ void BM_TrimIpoptKkt(benchmark::State& state) {
   }
   state.SetLabel(c.name + (state.range(1) == 1 ? ", MUMPS" : ", dense LDL' (MA27 hook)"));
   state.counters["solver_iterations"] = t.solve.iterations;
-  state.counters["trimmed"] = t.trimmed();
+  state.counters["trimmed"] = t.ok();
 }
 BENCHMARK(BM_TrimIpoptKkt)->ArgsProduct({{0, 5, 10, 11}, {0, 1}})->Unit(benchmark::kMicrosecond);
 

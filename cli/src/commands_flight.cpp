@@ -93,10 +93,10 @@ void PrintTrimTable(std::ostream& out, const TrimResult& t) {
   std::vector<std::pair<std::string, std::string>> rows = {
       {"solver", s.solver},
       {"status", std::string(ToString(s.status)) + " (" + s.native_status + ")"},
-      {"trimmed", t.trimmed() ? "yes" : "NO"},
+      {"trimmed", t.ok() ? "yes" : "NO"},
       {"method", s.method},
       {"iterations", std::to_string(s.iterations)},
-      {"residual max |r|", Num(s.residual_norm, 3) + " (tolerance " + Num(s.tolerance, 3) + ")"},
+      {"residual max |r|", Num(s.residual, 3) + " (tolerance " + Num(s.tolerance, 3) + ")"},
   };
   if (!Globals().omit_timing) rows.push_back({"wall time", Num(s.wall_time_s * 1e3, 3) + " ms"});
   rows.push_back({"manoeuvre", ToString(t.problem.manoeuvre)});
@@ -130,7 +130,7 @@ TrimResult RunTrim(const FlightOptions& o, AircraftModel& model) {
 // For commands that need a trimmed point: a failed trim is a computation failure.
 TrimPoint RequireTrim(const FlightOptions& o, AircraftModel& model) {
   const TrimResult t = RunTrim(o, model);
-  if (!t.trimmed())
+  if (!t.ok())
     throw std::runtime_error("the model did not trim with " + o.solver + ": " + ToString(t.solve.status) + ": " + t.solve.message);
   return *t.point;
 }
@@ -424,7 +424,7 @@ Command AttachTrim(CLI::App& parent, bool as_subcommand) {
             const TrimResult t = RunTrim(*o, model);
             if (ParseFormat(*format) == Format::kJson) out << reporting::Document(reporting::ToJson(t, JsonWriting())) << "\n";
             else PrintTrimTable(out, t);
-            if (!t.trimmed())
+            if (!t.ok())
               return ComputationFailed("did not trim: " + std::string(ToString(t.solve.status)) + " (" + t.solve.native_status +
                                        "): " + t.solve.message);
             return kExitSuccess;

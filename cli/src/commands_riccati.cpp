@@ -17,19 +17,19 @@ namespace {
 riccati::RiccatiResult SolveProblem(const RiccatiProblemFile& p) {
   // Absent S and E stay empty (zero and identity): an explicit E = I would make every solve a
   // descriptor problem and rule out the faster routes.
-  return p.discrete ? riccati::SolveDare(p.A, p.B, p.Q, p.R, p.S, p.E)
+  return p.domain == TimeDomain::kDiscrete ? riccati::SolveDare(p.A, p.B, p.Q, p.R, p.S, p.E)
                     : riccati::SolveCare(p.A, p.B, p.Q, p.R, p.S, p.E);
 }
 
 void PrintEvidence(std::ostream& out, const riccati::RiccatiResult& r) {
   std::vector<std::pair<std::string, std::string>> rows = {
       {"status", riccati::ToString(r.status)},
-      {"normalized residual", Num(r.normalized_residual, 3) + " (tolerance " + Num(r.residual_tolerance, 3) + ")"},
+      {"normalized residual", Num(r.residual, 3) + " (tolerance " + Num(r.tolerance, 3) + ")"},
       {"condition estimate", Num(r.condition_estimate, 3)},
       {"method", r.method},
-      {"refinement iterations", std::to_string(r.refinement_iterations)}};
+      {"refinement iterations", std::to_string(r.iterations)}};
   if (!Globals().omit_timing) rows.push_back({"wall time", Num(r.wall_time_s * 1e3, 3) + " ms"});
-  if (!r.solved()) rows.push_back({"reason", r.message});
+  if (!r.ok()) rows.push_back({"reason", r.message});
   PrintKeyValues(out, rows);
 }
 
@@ -52,14 +52,14 @@ Command AttachRiccati(CLI::App& parent) {
             const riccati::RiccatiResult r = SolveProblem(p);
             if (ParseFormat(*format) == Format::kJson) {
               nlohmann::json j = reporting::ToJson(r, JsonWriting());
-              j["type"] = p.discrete ? "discrete" : "continuous";
+              j["type"] = ToString(p.domain);
               j["X"] = r.solution ? reporting::MatrixJson(*r.solution) : nlohmann::json(nullptr);
               out << reporting::Document(j) << "\n";
             } else {
               PrintEvidence(out, r);
               if (r.solution) PrintMatrix(out, "X", *r.solution);
             }
-            if (!r.solved())
+            if (!r.ok())
               return ComputationFailed("riccati: no solution accepted (" + std::string(riccati::ToString(r.status)) + "): " +
                                        r.message);
             return kExitSuccess;
@@ -77,10 +77,10 @@ Command AttachLqr(CLI::App& parent) {
             if (p.E.size())
               throw InputError(*path, p.e_line, "E",
                                "the LQR command takes no descriptor matrix; solve the descriptor equation with galata riccati");
-            const riccati::LqrResult r = p.discrete ? riccati::DLqr(p.A, p.B, p.Q, p.R, p.S) : riccati::Lqr(p.A, p.B, p.Q, p.R, p.S);
+            const riccati::LqrResult r = p.domain == TimeDomain::kDiscrete ? riccati::DLqr(p.A, p.B, p.Q, p.R, p.S) : riccati::Lqr(p.A, p.B, p.Q, p.R, p.S);
             if (ParseFormat(*format) == Format::kJson) {
               nlohmann::json j = reporting::ToJson(r.riccati, JsonWriting());
-              j["type"] = p.discrete ? "discrete" : "continuous";
+              j["type"] = ToString(p.domain);
               j["K"] = r.gain ? reporting::MatrixJson(*r.gain) : nlohmann::json(nullptr);
               j["S"] = r.solution ? reporting::MatrixJson(*r.solution) : nlohmann::json(nullptr);
               j["poles"] = reporting::EigenvaluesJson(r.closed_loop_poles);
@@ -93,7 +93,7 @@ Command AttachLqr(CLI::App& parent) {
                 out << "pole " << Num(r.closed_loop_poles(i).real(), 10) << " " << (r.closed_loop_poles(i).imag() < 0 ? "-" : "+")
                     << " " << Num(std::abs(r.closed_loop_poles(i).imag()), 10) << "j\n";
             }
-            if (!r.solved())
+            if (!r.ok())
               return ComputationFailed("lqr: no solution accepted (" + std::string(riccati::ToString(r.riccati.status)) +
                                        "): " + r.riccati.message);
             return kExitSuccess;

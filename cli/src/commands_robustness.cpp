@@ -199,7 +199,7 @@ Command AttachMargins(CLI::App& parent) {
                   << "\n";
               for (const auto& n : r.notes) out << "note: " << n << "\n";
             }
-            return IsSuccess(r.status) ? kExitSuccess
+            return r.ok() ? kExitSuccess
                                        : ComputationFailed("margins: " + std::string(ToString(r.status)) + ": " + JoinNotes(r.notes));
           }};
 }
@@ -228,9 +228,9 @@ Command AttachDiskmargin(CLI::App& parent) {
             else results = LoopAtATimeDiskMargins(s, *skew);
             std::string failures;
             for (std::size_t k = 0; k < results.size(); ++k)
-              if (!IsSuccess(results[k].status))
+              if (!results[k].ok())
                 failures += (failures.empty() ? "" : "; ") + std::string(results.size() > 1 ? "loop " + Name(s.inputs, static_cast<int>(k), "u") + ": " : "") +
-                            ToString(results[k].status) + (results[k].note.empty() ? "" : ": " + results[k].note);
+                            ToString(results[k].status) + (results[k].message.empty() ? "" : ": " + results[k].message);
             const int code = failures.empty() ? kExitSuccess : ComputationFailed("diskmargin: " + failures);
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {  // one row per loop (one row for a SISO loop)
@@ -242,7 +242,7 @@ Command AttachDiskmargin(CLI::App& parent) {
                 out << CsvRow({Name(s.inputs, static_cast<int>(k), "u"), ToString(d.status), CsvNum(d.skew), CsvNum(d.alpha),
                                CsvNum(d.gain_min), CsvNum(d.gain_max), CsvNum(d.phase_margin_deg), CsvNum(d.frequency_rad_s),
                                CsvNum(d.f0.real()), CsvNum(d.f0.imag()), CsvBool(d.closed_loop_stable),
-                               reporting::StabilityField(d.status, d.closed_loop_stability), d.norm.method, CsvBool(d.norm.is_exact), d.note});
+                               reporting::StabilityField(d.status, d.closed_loop_stability), d.norm.method, CsvBool(d.norm.is_exact), d.message});
               }
               return code;
             }
@@ -276,7 +276,7 @@ Command AttachDiskmargin(CLI::App& parent) {
                   {"perturbation f0", ComplexText(d.f0, 8)},
                   {"evidence", d.norm.method.empty() ? std::string("none")
                                                      : d.norm.method + (d.norm.is_exact ? " (exact)" : " (bound)")}};
-              if (!d.note.empty()) rows.push_back({"note", d.note});
+              if (!d.message.empty()) rows.push_back({"note", d.message});
               PrintKeyValues(out, rows);
             }
             return code;
@@ -307,9 +307,9 @@ Command AttachHinfnorm(CLI::App& parent) {
                                                  "method", "relative_tolerance", "iterations", "evaluations",
                                                  "band_low_rad_s", "band_high_rad_s", "note"};
               std::vector<std::string> row = {ToString(r.status), CsvNum(r.norm), CsvNum(r.frequency_rad_s), CsvNum(r.lower_bound),
-                                              CsvNum(r.upper_bound), CsvBool(r.is_exact), r.method, CsvNum(r.relative_tolerance),
+                                              CsvNum(r.upper_bound), CsvBool(r.is_exact), r.method, CsvNum(r.tolerance),
                                               std::to_string(r.iterations), std::to_string(r.evaluations),
-                                              CsvNum(r.band_low_rad_s), CsvNum(r.band_high_rad_s), r.note};
+                                              CsvNum(r.band_low_rad_s), CsvNum(r.band_high_rad_s), r.message};
               if (!Globals().omit_timing) {
                 header.push_back("wall_time_s");
                 row.push_back(CsvNum(seconds));
@@ -325,22 +325,22 @@ Command AttachHinfnorm(CLI::App& parent) {
                   {"norm", Num(r.norm, 15) + " (" + Db(r.norm) + ")"},
                   {"at", Freq(r.frequency_rad_s, 10) + " rad/s"},
                   {"bracket", "[" + Num(r.lower_bound, 15) + ", " + Num(r.upper_bound, 15) + "]"},
-                  {"exact", r.is_exact ? "yes: a certified bracket of relative width " + Num(r.relative_tolerance, 3)
+                  {"exact", r.is_exact ? "yes: a certified bracket of relative width " + Num(r.tolerance, 3)
                                        : std::string("no: bounds only")},
                   {"method", r.method},
                   {"iterations", std::to_string(r.iterations)}};
               if (!Globals().omit_timing) rows.push_back({"wall time", Num(seconds * 1e3, 3) + " ms"});
-              if (!r.note.empty()) rows.push_back({"note", r.note});
+              if (!r.message.empty()) rows.push_back({"note", r.message});
               PrintKeyValues(out, rows);
             }
-            return IsSuccess(r.status) ? kExitSuccess
-                                       : ComputationFailed("hinfnorm: " + std::string(ToString(r.status)) + ": " + r.note);
+            return r.ok() ? kExitSuccess
+                                       : ComputationFailed("hinfnorm: " + std::string(ToString(r.status)) + ": " + r.message);
           }};
 }
 
 // The reason a peak search did not certify its peak, from its exact step.
 std::string PeakFailure(const PeakSearchResult& p) {
-  return p.exact.note.empty() ? std::string(ToString(p.exact.status)) : p.exact.note;
+  return p.exact.message.empty() ? std::string(ToString(p.exact.status)) : p.exact.message;
 }
 
 Command AttachSigma(CLI::App& parent) {
@@ -355,7 +355,7 @@ Command AttachSigma(CLI::App& parent) {
             const StateSpace s = LoadSystemFile(*path);
             const SigmaResponse r = SingularValues(s, Band(s, *band));
             const PeakSearchResult peak = SearchPeak(PeakQuantity::SigmaMax(s));
-            const bool certified = IsSuccess(peak.exact.status);
+            const bool certified = peak.exact.ok();
             const int code = certified ? kExitSuccess : ComputationFailed("sigma: the peak gain was not certified: " + PeakFailure(peak));
             const Format f = ParseFormat(*format);
             if (f == Format::kJson) {
@@ -426,8 +426,8 @@ Command AttachSensitivity(CLI::App& parent) {
               mt_route = SearchPeak(PeakQuantity::ComplementarySensitivity(s));
             }
             const auto& g = r.guaranteed;
-            const int code = IsSuccess(r.status) ? kExitSuccess
-                                                 : ComputationFailed("sensitivity: " + std::string(ToString(r.status)) + ": " + r.note);
+            const int code = r.ok() ? kExitSuccess
+                                                 : ComputationFailed("sensitivity: " + std::string(ToString(r.status)) + ": " + r.message);
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {  // one row; the guaranteed margins are empty when refused, with the reason
               out << CsvRow({"status", "ms", "ms_frequency_rad_s", "mt", "mt_frequency_rad_s", "closed_loop_stable",
@@ -438,7 +438,7 @@ Command AttachSensitivity(CLI::App& parent) {
                              CsvBool(r.closed_loop_stable), reporting::StabilityField(r.status, r.closed_loop_stability), r.ms_evidence.method,
                              r.mt_evidence.method, guaranteed(g.gain_margin_from_ms), guaranteed(g.phase_margin_deg_from_ms),
                              guaranteed(g.gain_margin_from_mt), guaranteed(g.phase_margin_deg_from_mt), g.available ? "" : g.reason,
-                             r.note});
+                             r.message});
             } else if (f == Format::kJson) {
               nlohmann::json j = reporting::ToJson(r);
               j["ms_route"] = ms_route ? reporting::ToJson(*ms_route) : nlohmann::json(nullptr);
@@ -461,7 +461,7 @@ Command AttachSensitivity(CLI::App& parent) {
               } else {
                 rows.push_back({"guaranteed margins", "refused: " + g.reason});
               }
-              if (!r.note.empty()) rows.push_back({"note", r.note});
+              if (!r.message.empty()) rows.push_back({"note", r.message});
               PrintKeyValues(out, rows);
             }
             return code;

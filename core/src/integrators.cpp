@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace galata {
 
@@ -15,6 +16,17 @@ const char* ToString(IntegrationStatus status) {
     case IntegrationStatus::kNonFiniteState: return "non-finite state";
   }
   return "unknown";
+}
+
+Outcome ToOutcome(IntegrationStatus status) {
+  switch (status) {
+    case IntegrationStatus::kNotRun: return Outcome::kNotRun;
+    case IntegrationStatus::kSuccess: return Outcome::kOk;
+    case IntegrationStatus::kMaxStepsReached: return Outcome::kNotConverged;
+    case IntegrationStatus::kStepSizeUnderflow: return Outcome::kStalled;
+    case IntegrationStatus::kNonFiniteState: return Outcome::kNumericalFailure;
+  }
+  return Outcome::kNotRun;
 }
 
 void DormandPrinceOptions::Validate() const {
@@ -81,6 +93,8 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
   if (!(t1 > t0)) throw std::invalid_argument("IntegrateDormandPrince: t1 must exceed t0");
   if (x0.size() == 0) throw std::invalid_argument("IntegrateDormandPrince: empty state");
   DenseSolution sol;
+  sol.method = "dormand_prince_5(4), error per step against the tolerances, dense output";
+  sol.tolerance = o.relative_tolerance;
   sol.t_start = t0;
   sol.t_end = t0;
   sol.x_end = x0;
@@ -88,7 +102,7 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
   Eigen::VectorXd x = x0;
   double t = t0;
   Eigen::VectorXd k1 = f(t, x);
-  sol.function_evaluations = 1;
+  sol.evaluations = 1;
   const double span = t1 - t0;
   double h = o.initial_step;
   if (h == 0.0) {
@@ -99,7 +113,7 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
     double h0 = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * dny / dnf;
     h0 = std::min(h0, span);
     const Eigen::VectorXd k2 = f(t + h0, x + h0 * k1);
-    ++sol.function_evaluations;
+    ++sol.evaluations;
     const double der2 = std::sqrt(((k2 - k1).array() / sc).square().mean()) / h0;
     const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
     const double h1 = der12 <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / der12, 0.2);
@@ -112,6 +126,8 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
   while (t < t1) {
     if (steps >= o.max_steps) {
       sol.status = IntegrationStatus::kMaxStepsReached;
+      sol.message = "stopped at t = " + std::to_string(t) + " after max_steps = " +
+                    std::to_string(o.max_steps) + " steps";
       return sol;
     }
     bool last = false;
@@ -121,6 +137,7 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
     }
     if (h <= kTiny && !last) {
       sol.status = IntegrationStatus::kStepSizeUnderflow;
+      sol.message = "the step size fell below rounding at t = " + std::to_string(t);
       return sol;
     }
     const Eigen::VectorXd k2 = f(t + c2 * h, x + h * (a21 * k1));
@@ -133,10 +150,11 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
     const Eigen::VectorXd x_new =
         x + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
     const Eigen::VectorXd k7 = f(t + h, x_new);
-    sol.function_evaluations += 6;
+    sol.evaluations += 6;
     ++steps;
     if (!x_new.allFinite() || !k7.allFinite()) {
       sol.status = IntegrationStatus::kNonFiniteState;
+      sol.message = "a non-finite state or derivative in the step from t = " + std::to_string(t);
       return sol;
     }
     const Eigen::VectorXd err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
@@ -152,7 +170,7 @@ DenseSolution IntegrateDormandPrince(const OdeFunction& f, double t0, const Eige
       s.r4 = s.r2 - h * k7 - s.r3;
       s.r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
       sol.Append(std::move(s));
-      ++sol.accepted_steps;
+      ++sol.iterations;
       t = last ? t1 : t + h;
       x = x_new;
       k1 = k7;  // first same as last

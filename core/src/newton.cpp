@@ -22,6 +22,18 @@ const char* ToString(NewtonStatus status) {
   return "unknown";
 }
 
+Outcome ToOutcome(NewtonStatus status) {
+  switch (status) {
+    case NewtonStatus::kNotRun: return Outcome::kNotRun;
+    case NewtonStatus::kConverged: return Outcome::kOk;
+    case NewtonStatus::kMaxIterations: return Outcome::kNotConverged;
+    case NewtonStatus::kLineSearchFailed: return Outcome::kStalled;
+    case NewtonStatus::kSingularJacobian: return Outcome::kNumericalFailure;
+    case NewtonStatus::kEvaluationFailed: return Outcome::kNumericalFailure;
+  }
+  return Outcome::kNotRun;
+}
+
 void NewtonOptions::Validate(int n) const {
   auto bad = [](const std::string& what) { throw std::invalid_argument("NewtonOptions: " + what); };
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) bad("tolerance must be positive");
@@ -41,6 +53,9 @@ NewtonResult SolveNewton(const VectorFunction& f, const Eigen::VectorXd& x0,
   options.Validate(n);
   NewtonResult r;
   r.tolerance = options.tolerance;
+  r.residual_measure = "max |F_i|";
+  r.method = jacobian ? "newton, Armijo backtracking, the caller's Jacobian"
+                      : "newton, Armijo backtracking, central-difference Jacobian";
   Eigen::VectorXd x = x0;
   if (options.lower.size()) x = x.cwiseMax(options.lower);
   if (options.upper.size()) x = x.cwiseMin(options.upper);
@@ -48,7 +63,7 @@ NewtonResult SolveNewton(const VectorFunction& f, const Eigen::VectorXd& x0,
 
   Eigen::VectorXd fx;
   auto evaluate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& out) {
-    ++r.function_evaluations;
+    ++r.evaluations;
     return f(at, out) && out.size() == n && out.allFinite();
   };
   if (!evaluate(x, fx)) {
@@ -74,17 +89,17 @@ NewtonResult SolveNewton(const VectorFunction& f, const Eigen::VectorXd& x0,
     return s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1) : std::numeric_limits<double>::infinity();
   };
 
-  r.residual_norm = fx.lpNorm<Eigen::Infinity>();
-  r.residual_history.push_back(r.residual_norm);
+  r.residual = fx.lpNorm<Eigen::Infinity>();
+  r.residual_history.push_back(r.residual);
   for (;;) {
-    if (r.residual_norm <= options.tolerance) {
+    if (r.residual <= options.tolerance) {
       r.status = NewtonStatus::kConverged;
       r.root = x;
       r.last_iterate = x;
       ++r.jacobian_evaluations;
       if (jac(x, jx)) r.jacobian_condition = condition_of(jx);
       std::ostringstream os;
-      os << "max |F| = " << r.residual_norm << " <= tolerance " << options.tolerance;
+      os << "max |F| = " << r.residual << " <= tolerance " << options.tolerance;
       r.message = os.str();
       return r;
     }
@@ -105,7 +120,7 @@ NewtonResult SolveNewton(const VectorFunction& f, const Eigen::VectorXd& x0,
       r.status = NewtonStatus::kSingularJacobian;
       std::ostringstream os;
       os << "the Jacobian is singular to working precision (condition " << r.jacobian_condition
-         << ") at a point where max |F| = " << r.residual_norm;
+         << ") at a point where max |F| = " << r.residual;
       r.message = os.str();
       break;
     }
@@ -130,7 +145,7 @@ NewtonResult SolveNewton(const VectorFunction& f, const Eigen::VectorXd& x0,
     if (!accepted) {
       r.status = NewtonStatus::kLineSearchFailed;
       std::ostringstream os;
-      os << "no sufficient decrease along the Newton direction at max |F| = " << r.residual_norm
+      os << "no sufficient decrease along the Newton direction at max |F| = " << r.residual
          << ": the iterate is at or near a minimum of |F| that is not a root";
       r.message = os.str();
       break;
@@ -138,8 +153,8 @@ NewtonResult SolveNewton(const VectorFunction& f, const Eigen::VectorXd& x0,
     x = x_trial;
     fx = f_trial;
     r.last_iterate = x;
-    r.residual_norm = fx.lpNorm<Eigen::Infinity>();
-    r.residual_history.push_back(r.residual_norm);
+    r.residual = fx.lpNorm<Eigen::Infinity>();
+    r.residual_history.push_back(r.residual);
   }
   r.last_iterate = x;
   return r;

@@ -60,8 +60,8 @@ TEST(DormandPrince, MeetsItsToleranceOnTheHarmonicOscillator) {
     EXPECT_EQ(s.t_end, 10.0);
     const double err = std::hypot(s.x_end(0) - std::cos(10.0), s.x_end(1) + std::sin(10.0));
     // Global error accumulates local errors: allow the tolerance times the number of steps.
-    EXPECT_LE(err, 10.0 * tol * static_cast<double>(s.accepted_steps)) << tol;
-    EXPECT_GT(s.accepted_steps, 0);
+    EXPECT_LE(err, 10.0 * tol * static_cast<double>(s.iterations)) << tol;
+    EXPECT_GT(s.iterations, 0);
   }
 }
 

@@ -21,7 +21,7 @@ TEST(Newton, SolvesALinearSystemInOneStep) {
     return true;
   };
   const NewtonResult r = SolveNewton(f, Eigen::Vector2d(10, -10), {}, jac);
-  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.iterations, 1);
   EXPECT_LE((a * *r.root - b).norm(), 1e-12);
   EXPECT_NEAR(r.jacobian_condition, a.jacobiSvd().singularValues()(0) / a.jacobiSvd().singularValues()(1), 1e-6);
@@ -37,7 +37,7 @@ TEST(Newton, ConvergesQuadraticallyOnASmoothNonlinearSystem) {
   NewtonOptions o;
   o.tolerance = 1e-14;
   const NewtonResult r = SolveNewton(f, Eigen::Vector2d(2, 0.3), o);
-  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double x = std::sqrt(2 + std::sqrt(3.0)), y = 1 / x;  // closed form
   EXPECT_NEAR((*r.root)(0), x, 1e-14);
   EXPECT_NEAR((*r.root)(1), y, 1e-14);
@@ -65,10 +65,10 @@ TEST(Newton, ReportsFailureRatherThanReturningAWrongRoot) {
   Eigen::VectorXd x0(1);
   x0 << 1.7;
   const NewtonResult r = SolveNewton(f, x0);
-  EXPECT_FALSE(r.converged());
+  EXPECT_FALSE(r.ok());
   EXPECT_FALSE(r.root.has_value());
   EXPECT_NE(r.status, NewtonStatus::kNotRun);
-  EXPECT_GE(r.residual_norm, 1.0);
+  EXPECT_GE(r.residual, 1.0);
   EXPECT_FALSE(r.message.empty());
 }
 
@@ -113,7 +113,7 @@ TEST(Newton, KeepsIteratesWithinBounds) {
   Eigen::VectorXd x0(1);
   x0 << 50.0;
   const NewtonResult r = SolveNewton(f, x0, o);
-  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR((*r.root)(0), 2.0, 1e-11);
 }
 

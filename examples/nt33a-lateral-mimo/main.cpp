@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const AircraftModel model = LoadAircraftModel(argv[1]);
   const auto& fc = model.flight_condition;
   const TrimResult t = Trim(model, TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s, 0.0), SolverId::kCeres);
-  if (!t.trimmed()) return 1;
+  if (!t.ok()) return 1;
   const Linearization lin = Linearize(model, FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);
   const StateSpace lateral = LateralSubsystem(lin);  // [v p r phi], [aileron rudder]
   const double v0 = t.point->airspeed_m_s;

@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
   for (SolverId solver : EquationSolvers()) {
     const TrimResult t = Trim(model, problem, solver);
     std::printf("%-6s %-10s iterations %3d  max|r| %.2e  alpha %.6f rad\n", ToString(solver), ToString(t.solve.status),
-                t.solve.iterations, t.solve.residual_norm, t.trimmed() ? t.point->alpha_rad() : 0.0);
-    if (!t.trimmed()) return 1;
+                t.solve.iterations, t.solve.residual, t.ok() ? t.point->alpha_rad() : 0.0);
+    if (!t.ok()) return 1;
     if (!point) point = t.point;
   }
   const Eigen::VectorXd x = FlightStateAt(*point), u = FlightInputsAt(*point);

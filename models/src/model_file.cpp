@@ -281,7 +281,8 @@ namespace {
 RiccatiProblemFile ReadRiccatiProblem(const YAML::Node& root_node, const std::string& path) {
   yaml::MapReader root(root_node, path, "");
   RiccatiProblemFile p;
-  p.discrete = root.Choice("type", {"continuous", "discrete"}) == "discrete";
+  p.domain = root.Choice("type", {"continuous", "discrete"}) == "discrete" ? TimeDomain::kDiscrete
+                                                                           : TimeDomain::kContinuous;
   p.A = root.Matrix("A");
   const int n = static_cast<int>(p.A.rows());
   if (p.A.cols() != n) root.FailAt(root_node["A"], "A", "must be square, is " + std::to_string(n) + "x" + std::to_string(p.A.cols()));

@@ -271,7 +271,7 @@ void ExpectRiccatiRefused(const std::string& text, const std::string& key, const
 
 TEST(RiccatiProblemFile, LoadsAValidProblem) {
   const RiccatiProblemFile p = LoadRiccatiProblemFile(WriteTemp("care.yaml", kCare));
-  EXPECT_FALSE(p.discrete);
+  EXPECT_EQ(p.domain, TimeDomain::kContinuous);
   EXPECT_EQ(p.A(0, 1), 1.0);
   EXPECT_EQ(p.S.size(), 0);
 }

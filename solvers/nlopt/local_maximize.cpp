@@ -74,7 +74,7 @@ void Require(bool ok, const std::string& what) {
 LocalMaximizeResult MaximizeLocally(const Objective& objective, const std::vector<double>& start,
                                     const std::vector<double>& lower,
                                     const std::vector<double>& upper,
-                                    const LocalMaximizeOptions& options) {
+                                    const LocalSearchOptions& options) {
   const std::size_t n = start.size();
   Require(n > 0, "the start point is empty");
   Require(lower.size() == n && upper.size() == n,
@@ -91,7 +91,7 @@ LocalMaximizeResult MaximizeLocally(const Objective& objective, const std::vecto
   options.Validate(n);
 
   LocalMaximizeResult result;
-  result.algorithm = ToString(options.algorithm);
+  result.method = std::string("NLopt ") + ToString(options.algorithm);
   result.x = start;
   nlopt::opt opt(Native(options.algorithm), static_cast<unsigned>(n));
   CallbackData data{&objective, &opt, &result};
@@ -120,8 +120,7 @@ LocalMaximizeResult MaximizeLocally(const Objective& objective, const std::vecto
     native = NLOPT_FAILURE;
     if (result.message.empty()) result.message = e.what();
   }
-  result.native_status = native;
-  result.native_status_name = NloptStatusName(native);
+  result.native_status = NloptStatusName(native);
   result.status = MapNloptStatus(native);
   return result;
 }

@@ -12,20 +12,17 @@
 
 namespace galata::solver_nlopt {
 
-using LocalMaximizeOptions = LocalSearchOptions;
-
-struct LocalMaximizeResult {
+// Evidence: method (the NLopt algorithm), evaluations of the objective, message (why the
+// run stopped early, if it did).
+struct LocalMaximizeResult : Evidence {
   SolveStatus status = SolveStatus::kNotRun;
-  std::string solver = "nlopt";
-  std::string algorithm;
-  int native_status = 0;
-  std::string native_status_name;
-  int evaluations = 0;
+  std::string native_status;  // NLopt's result code by name ("XTOL_REACHED", ...)
   // The best point the objective was evaluated at (the start if it never improved) and its
   // value: whatever the status, a value the function really takes.
   std::vector<double> x;
   double value = -std::numeric_limits<double>::infinity();
-  std::string message;  // why the run stopped early, if it did
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == SolveStatus::kConverged; }
 };
 
 using Objective = std::function<double(const std::vector<double>&)>;
@@ -35,6 +32,6 @@ using Objective = std::function<double(const std::vector<double>&)>;
 LocalMaximizeResult MaximizeLocally(const Objective& objective, const std::vector<double>& start,
                                     const std::vector<double>& lower,
                                     const std::vector<double>& upper,
-                                    const LocalMaximizeOptions& options = {});
+                                    const LocalSearchOptions& options = {});
 
 }  // namespace galata::solver_nlopt

@@ -36,9 +36,9 @@ class NloptSolver final : public Solver {
         solver_nlopt::MaximizeLocally(negated, vec(start), vec(lower), vec(upper), options.local_search);
     SolveResult r;
     r.status = m.status;
-    r.native_status = m.native_status_name;
+    r.native_status = m.native_status;
     r.message = m.message;
-    r.method = std::string("NLopt ") + m.algorithm + " (derivative-free local search within the bounds)";
+    r.method = m.method + " (derivative-free local search within the bounds)";
     r.iterations = m.evaluations;
     r.evaluations = m.evaluations;
     // The best point evaluated: a value the objective really takes, whatever the status.

@@ -17,4 +17,19 @@ const char* ToString(SolveStatus status) {
   return "unknown";
 }
 
+Outcome ToOutcome(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kNotRun: return Outcome::kNotRun;
+    case SolveStatus::kConverged: return Outcome::kOk;
+    case SolveStatus::kResidualTooLarge: return Outcome::kResidualTooLarge;
+    case SolveStatus::kMaxIterations: return Outcome::kNotConverged;
+    case SolveStatus::kInfeasible: return Outcome::kInfeasible;
+    case SolveStatus::kStalled: return Outcome::kStalled;
+    case SolveStatus::kNumericalFailure: return Outcome::kNumericalFailure;
+    case SolveStatus::kInvalidProblem: return Outcome::kNotApplicable;
+    case SolveStatus::kUnsupported: return Outcome::kNotApplicable;
+  }
+  return Outcome::kNotRun;
+}
+
 }  // namespace galata

@@ -76,12 +76,13 @@ void SolverOptions::Validate() const {
 
 void VerifyResult(const Program& program, SolveResult& r) {
   r.tolerance = program.tolerance;
+  r.residual_measure = "max |r_i| over the equations";
   if (r.last_iterate.size() != program.num_variables()) {
     r.solution.reset();
     if (r.status == SolveStatus::kConverged) r.status = SolveStatus::kNumericalFailure;
     return;
   }
-  r.residual_norm = program.ResidualNorm(r.last_iterate);
+  r.residual = program.ResidualNorm(r.last_iterate);
   r.constraint_violation = program.BoundViolation(r.last_iterate);
   if (program.objective) {
     double f = 0.0;
@@ -95,10 +96,10 @@ void VerifyResult(const Program& program, SolveResult& r) {
     bound_slack = std::max(bound_slack, 1e-9 * scale);
   }
   if (r.status == SolveStatus::kConverged) {
-    if (!(r.residual_norm <= program.tolerance)) {
+    if (!(r.residual <= program.tolerance)) {
       r.status = SolveStatus::kResidualTooLarge;
       r.message = "the solver reported success (" + r.native_status + ") but max |r| = " +
-                  FormatNumber(r.residual_norm, 3) + " exceeds the tolerance " +
+                  FormatNumber(r.residual, 3) + " exceeds the tolerance " +
                   FormatNumber(program.tolerance, 3);
     } else if (r.constraint_violation > bound_slack) {
       r.status = SolveStatus::kInfeasible;

@@ -58,7 +58,7 @@ Program Make(std::shared_ptr<const ProgramFunction> f, std::vector<VariableSpec>
 TEST(CeresGeneric, SolvesRosenbrocksResidualsFromTheClassicStart) {
   const Program p = Make(MakeProgramFunction(RosenbrockResiduals{}), {{"x0", -1.2}, {"x1", 1.0}});
   const SolveResult r = Solve(p, SolverId::kCeres);
-  ASSERT_TRUE(r.converged()) << ToString(r.status) << ": " << r.message;
+  ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message;
   EXPECT_NEAR((*r.solution)(0), 1.0, 1e-12);
   EXPECT_NEAR((*r.solution)(1), 1.0, 1e-12);
   EXPECT_NE(r.method.find("exact Jacobian (forward-mode dual numbers)"), std::string::npos) << r.method;
@@ -67,7 +67,7 @@ TEST(CeresGeneric, SolvesRosenbrocksResidualsFromTheClassicStart) {
 TEST(CeresGeneric, FitsAnExponentialToExactSamples) {
   const Program p = Make(MakeProgramFunction(ExponentialFit{}), {{"a", 1.0}, {"b", 0.0}});
   const SolveResult r = Solve(p, SolverId::kCeres);
-  ASSERT_TRUE(r.converged()) << ToString(r.status) << ": " << r.message;
+  ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message;
   EXPECT_NEAR((*r.solution)(0), 2.0, 1e-10);
   EXPECT_NEAR((*r.solution)(1), -0.5, 1e-10);
 }
@@ -76,7 +76,7 @@ TEST(CeresGeneric, RespectsBoundsOnAGenericProgram) {
   // Bounded away from the root at x0 = 1: the least-squares point sits on the bound.
   const Program p = Make(MakeProgramFunction(RosenbrockResiduals{}), {{"x0", -1.2, -2.0, 0.5}, {"x1", 1.0}});
   const SolveResult r = Solve(p, SolverId::kCeres);
-  EXPECT_FALSE(r.converged());  // the residual cannot vanish within the bounds
+  EXPECT_FALSE(r.ok());  // the residual cannot vanish within the bounds
   EXPECT_LE(r.last_iterate(0), 0.5 + 1e-12);
 }
 
@@ -86,7 +86,7 @@ TEST(CeresGeneric, RefusesAFunctionWithoutAJacobianAndSaysWhy) {
   EXPECT_EQ(r.status, SolveStatus::kUnsupported);
   EXPECT_NE(r.message.find("carry no exact Jacobian"), std::string::npos) << r.message;
   // Newton differentiates numerically and solves it.
-  EXPECT_TRUE(Solve(p, SolverId::kNewton).converged());
+  EXPECT_TRUE(Solve(p, SolverId::kNewton).ok());
 }
 
 TEST(ProgramJacobian, TheDualNumberJacobianIsTheClosedForm) {

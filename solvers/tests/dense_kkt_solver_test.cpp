@@ -237,8 +237,8 @@ TEST(DenseKktSolver, IpoptTrimsWithItAndAgreesWithMumps) {
     SolverOptions with_mumps;
     with_mumps.ipopt_options = {{"linear_solver", "mumps"}};
     const TrimResult mumps = Trim(m, c->problem, SolverId::kIpopt, with_mumps);
-    ASSERT_TRUE(dense.trimmed()) << name << ": " << dense.solve.message;
-    ASSERT_TRUE(mumps.trimmed()) << name << ": " << mumps.solve.message;
+    ASSERT_TRUE(dense.ok()) << name << ": " << dense.solve.message;
+    ASSERT_TRUE(mumps.ok()) << name << ": " << mumps.solve.message;
     EXPECT_NE(dense.solve.method.find("Bunch-Kaufman"), std::string::npos) << dense.solve.method;
     EXPECT_NE(mumps.solve.method.find("mumps"), std::string::npos) << mumps.solve.method;
     const Eigen::VectorXd& a = *dense.solve.solution;

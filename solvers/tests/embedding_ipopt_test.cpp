@@ -89,7 +89,7 @@ TEST(EmbeddingIpopt, AfterGalataTrimsTheProgramsOwnIpoptKeepsMumpsAndGetsTheDens
   const AircraftModel m = LoadAircraftModel(galata::testing::SourcePath("models/nt33a/nt33a-fc1.yaml"));
   const long long before_trim = ipopt_detail::DenseKktFactorizations();
   ASSERT_TRUE(Trim(m, TrimProblem::Make(m, Manoeuvre::kStraight, 0.0, m.flight_condition.airspeed_m_s, 0.0), SolverId::kIpopt)
-                  .trimmed());
+                  .ok());
   EXPECT_GT(ipopt_detail::DenseKktFactorizations(), before_trim);  // galata's trims use it
 
   Ipopt::ApplicationReturnStatus status;

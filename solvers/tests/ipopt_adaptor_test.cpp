@@ -156,7 +156,7 @@ TEST(IpoptAdaptor, ANativeExactHessianOptionIsHonouredOnLargePrograms) {
   SolverOptions exact;
   exact.ipopt_options = {{"hessian_approximation", "exact"}};
   const SolveResult r = Solve(p, SolverId::kIpopt, exact);
-  ASSERT_TRUE(r.converged()) << r.native_status << " " << r.message;
+  ASSERT_TRUE(r.ok()) << r.native_status << " " << r.message;
   EXPECT_NE(r.method.find("central differences of the Lagrangian"), std::string::npos) << r.method;
   EXPECT_LE(r.iterations, 5);  // a quadratic program with its exact Hessian
   for (int i = 0; i < 70; ++i) EXPECT_NEAR((*r.solution)(i), 0.01 * (i - 34.5), 1e-9) << i;
@@ -167,7 +167,7 @@ TEST(IpoptAdaptor, NonQuadraticObjectiveReachesTheLambertWOptimum) {
   p.objective = MakeProgramFunction(ExpObjective{});
   p.equations = MakeProgramFunction(SumIsOne{});
   const SolveResult r = Solve(p, SolverId::kIpopt);
-  ASSERT_TRUE(r.converged()) << r.native_status << " " << r.message;
+  ASSERT_TRUE(r.ok()) << r.native_status << " " << r.message;
   const double t = LambertW(std::exp(1.0) / 2.0);
   EXPECT_NEAR((*r.solution)(0), 1.0 - t, 1e-8);
   EXPECT_NEAR((*r.solution)(1), t, 1e-8);
@@ -181,7 +181,7 @@ TEST(IpoptAdaptor, QuadraticConstraintCurvatureGivesTheMinimumOnTheCircle) {
   p.objective = MakeProgramFunction(SumObjective{});
   p.equations = MakeProgramFunction(OnTheCircle{});
   const SolveResult r = Solve(p, SolverId::kIpopt);
-  ASSERT_TRUE(r.converged()) << r.native_status << " " << r.message;
+  ASSERT_TRUE(r.ok()) << r.native_status << " " << r.message;
   EXPECT_NEAR((*r.solution)(0), -1.0, 1e-9);
   EXPECT_NEAR((*r.solution)(1), -1.0, 1e-9);
   EXPECT_LE(r.iterations, 15);  // Newton-like with the exact curvature

@@ -15,16 +15,17 @@ double Parabola(const std::vector<double>& x) {
 TEST(MaximizeLocally, FindsTheMaximumOfAParabolaWithEveryAlgorithm) {
   for (LocalAlgorithm a : {LocalAlgorithm::kBobyqa, LocalAlgorithm::kCobyla,
                            LocalAlgorithm::kNelderMead, LocalAlgorithm::kSubplex}) {
-    LocalMaximizeOptions o;
+    LocalSearchOptions o;
     o.algorithm = a;
     o.max_evaluations = 2000;
     const LocalMaximizeResult r = MaximizeLocally(Parabola, {0.9, 0.5}, {-1, -1}, {1, 1}, o);
-    EXPECT_EQ(r.status, SolveStatus::kConverged) << ToString(a) << ": " << r.native_status_name;
+    EXPECT_EQ(r.status, SolveStatus::kConverged) << ToString(a) << ": " << r.native_status;
     EXPECT_NEAR(r.x[0], 0.3, 1e-6) << ToString(a);
     EXPECT_NEAR(r.x[1], -0.2, 1e-6) << ToString(a);
     EXPECT_NEAR(r.value, Parabola(r.x), 0.0);  // the value belongs to the point reported
     EXPECT_GT(r.evaluations, 0);
-    EXPECT_EQ(r.solver, "nlopt");
+    EXPECT_EQ(r.method, std::string("NLopt ") + ToString(a));
+    EXPECT_EQ(r.outcome(), Outcome::kOk);
   }
 }
 
@@ -44,7 +45,7 @@ TEST(MaximizeLocally, AThrowingObjectiveStopsTheRunWithoutAnExceptionEscaping) {
   LocalMaximizeResult r;
   EXPECT_NO_THROW(r = MaximizeLocally(objective, {0.9}, {-1.0}, {1.0}));
   EXPECT_EQ(r.status, SolveStatus::kNumericalFailure);
-  EXPECT_EQ(r.native_status_name, "FORCED_STOP");
+  EXPECT_EQ(r.native_status, "FORCED_STOP");
   EXPECT_NE(r.message.find("model evaluation failed"), std::string::npos);
   EXPECT_EQ(r.evaluations, 5);
   EXPECT_TRUE(std::isfinite(r.value));  // the best of the five evaluations that succeeded
@@ -60,11 +61,11 @@ TEST(MaximizeLocally, ANonFiniteObjectiveValueStopsTheRun) {
 }
 
 TEST(MaximizeLocally, AnExhaustedBudgetIsAStatusNotASuccess) {
-  LocalMaximizeOptions o;
+  LocalSearchOptions o;
   o.max_evaluations = 3;
   const LocalMaximizeResult r = MaximizeLocally(Parabola, {0.9, 0.5}, {-1, -1}, {1, 1}, o);
   EXPECT_EQ(r.status, SolveStatus::kMaxIterations);
-  EXPECT_EQ(r.native_status_name, "MAXEVAL_REACHED");
+  EXPECT_EQ(r.native_status, "MAXEVAL_REACHED");
   EXPECT_EQ(r.evaluations, 3);
 }
 
@@ -86,7 +87,7 @@ TEST(MaximizeLocally, RejectsMalformedInputNamingTheProblem) {
             std::string::npos);
   EXPECT_NE(message([&] { MaximizeLocally(f, {std::nan("")}, {0.0}, {1.0}); }).find("not finite"),
             std::string::npos);
-  LocalMaximizeOptions o;
+  LocalSearchOptions o;
   o.initial_step = {0.1, 0.1};
   EXPECT_NE(message([&] { MaximizeLocally(f, {0.5}, {0.0}, {1.0}, o); }).find("initial_step"),
             std::string::npos);

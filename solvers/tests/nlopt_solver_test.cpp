@@ -43,11 +43,11 @@ TEST(NloptSolver, MinimisesABowlWithEveryAlgorithmThroughMakeSolver) {
     const std::unique_ptr<Solver> solver = MakeSolver(SolverId::kNlopt);
     EXPECT_EQ(solver->name(), "nlopt");
     const SolveResult r = Solve(BowlProgram(), *solver, o);
-    ASSERT_TRUE(r.converged()) << ToString(a) << ": " << r.native_status << " " << r.message;
+    ASSERT_TRUE(r.ok()) << ToString(a) << ": " << r.native_status << " " << r.message;
     EXPECT_NEAR((*r.solution)(0), 0.3, 1e-6) << ToString(a);
     EXPECT_NEAR((*r.solution)(1), -0.2, 1e-6) << ToString(a);
     EXPECT_NEAR(r.objective, -2.0, 1e-10) << ToString(a);
-    EXPECT_EQ(r.residual_norm, 0.0);  // no equations
+    EXPECT_EQ(r.residual, 0.0);  // no equations
     EXPECT_GT(r.evaluations, 0);
     EXPECT_NE(r.method.find(ToString(a)), std::string::npos) << r.method;
   }
@@ -55,7 +55,7 @@ TEST(NloptSolver, MinimisesABowlWithEveryAlgorithmThroughMakeSolver) {
 
 TEST(NloptSolver, AMinimumOnABoundStaysOnIt) {
   const SolveResult r = Solve(BowlProgram(0.5, 1.0), SolverId::kNlopt);
-  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR((*r.solution)(0), 0.5, 1e-8);
   EXPECT_NEAR((*r.solution)(1), 0.5, 1e-8);
 }

@@ -19,8 +19,8 @@ Eigen::MatrixXd SolveByIpopt(RiccatiKind kind, const Eigen::MatrixXd& a, const E
   SolverOptions o;
   o.max_iterations = 500;
   const SolveResult s = Solve(p, SolverId::kIpopt, o);
-  EXPECT_TRUE(s.converged()) << ToString(s.status) << " " << s.native_status << " " << s.message;
-  return s.converged() ? RiccatiSolutionFromProgram(static_cast<int>(a.rows()), *s.solution)
+  EXPECT_TRUE(s.ok()) << ToString(s.status) << " " << s.native_status << " " << s.message;
+  return s.ok() ? RiccatiSolutionFromProgram(static_cast<int>(a.rows()), *s.solution)
                        : Eigen::MatrixXd::Constant(a.rows(), a.rows(), NAN);
 }
 

@@ -74,7 +74,7 @@ Program SquareProgram() {
 std::vector<double> Bits(const SolveResult& r) {
   std::vector<double> out(r.last_iterate.data(), r.last_iterate.data() + r.last_iterate.size());
   if (r.solution) out.insert(out.end(), r.solution->data(), r.solution->data() + r.solution->size());
-  out.insert(out.end(), {r.residual_norm, r.constraint_violation, r.objective,
+  out.insert(out.end(), {r.residual, r.constraint_violation, r.objective,
                          static_cast<double>(r.iterations), static_cast<double>(r.evaluations)});
   return out;
 }
@@ -87,7 +87,7 @@ std::string Words(const SolveResult& r) {
 // together; every one must equal the serial solve bit for bit.
 void ExpectSerialBits(const Program& program, SolverId solver, const SolverOptions& options) {
   const SolveResult serial = Solve(program, solver, options);
-  ASSERT_TRUE(serial.converged()) << Words(serial);
+  ASSERT_TRUE(serial.ok()) << Words(serial);
   const std::vector<double> serial_bits = Bits(serial);
   std::vector<std::vector<SolveResult>> results(kThreads);
   std::latch start(kThreads);

@@ -49,20 +49,20 @@ TEST_P(TrimCatalogueTest, TrimsOrSaysWhyNot) {
     const TrimResult t = Trim(Nt33a(), c.problem, solver);
     EXPECT_EQ(t.solve.status, SolveStatus::kUnsupported);
     EXPECT_FALSE(t.solve.message.empty());
-    EXPECT_FALSE(t.trimmed());
+    EXPECT_FALSE(t.ok());
     return;
   }
   const TrimResult t = Trim(Nt33a(), c.problem, solver);
   if (!c.expect_trim) {
-    EXPECT_FALSE(t.trimmed()) << "claimed a trim beyond the thrust limit";
+    EXPECT_FALSE(t.ok()) << "claimed a trim beyond the thrust limit";
     EXPECT_FALSE(t.solve.solution.has_value());
     EXPECT_FALSE(t.point.has_value());
     EXPECT_NE(t.solve.status, SolveStatus::kConverged);
     return;
   }
-  ASSERT_TRUE(t.trimmed()) << solver << " " << case_name << ": " << ToString(t.solve.status) << " ("
+  ASSERT_TRUE(t.ok()) << solver << " " << case_name << ": " << ToString(t.solve.status) << " ("
                            << t.solve.native_status << ") " << t.solve.message;
-  EXPECT_LE(t.solve.residual_norm, c.problem.tolerance);
+  EXPECT_LE(t.solve.residual, c.problem.tolerance);
   EXPECT_EQ(t.solve.constraint_violation, 0.0);
   // Property of the answer: every acceleration of the 12-state model vanishes at the point.
   const FlightDynamics f(Nt33a());
@@ -89,7 +89,7 @@ TEST_P(TrimAgreementTest, AgreesWithTheNewtonReference) {
   const TrimCase& c = CaseNamed(case_name);
   const TrimResult reference = Trim(Nt33a(), c.problem, SolverId::kNewton);
   const TrimResult t = Trim(Nt33a(), c.problem, solver);
-  ASSERT_TRUE(reference.trimmed() && t.trimmed());
+  ASSERT_TRUE(reference.ok() && t.ok());
   // Both satisfy |r| <= tol; the Jacobian maps that to a difference in the variables that is
   // tolerance-sized relative to each variable's scale.
   for (int i = 0; i < kNumTrimVariables; ++i) {
@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(CeresAndIpopt, TrimAgreementTest, ::testing::ValuesIn(A
 TEST(TrimSolvers, MinimumEffortTrimNeedsNoMoreEffortThanTheCoordinatedTrim) {
   const TrimCase& c = CaseNamed("minimum_effort_free_sideslip");
   const TrimResult t = Trim(Nt33a(), c.problem, SolverId::kIpopt);
-  ASSERT_TRUE(t.trimmed()) << t.solve.message;
+  ASSERT_TRUE(t.ok()) << t.solve.message;
   // The coordinated (zero-sideslip) trim is feasible for the relaxed problem, so the optimum
   // can be no worse; for this symmetric aircraft both have zero lateral controls.
   const TrimResult coordinated = Trim(Nt33a(), CaseNamed("straight_level").problem, SolverId::kNewton);
@@ -122,13 +122,13 @@ TEST(TrimSolvers, MinimumEffortTrimNeedsNoMoreEffortThanTheCoordinatedTrim) {
 TEST(TrimSolvers, MaximumClimbSitsOnTheThrustLimit) {
   const TrimCase& c = CaseNamed("maximum_climb_at_thrust_limit");
   const TrimResult t = Trim(Nt33a(), c.problem, SolverId::kIpopt);
-  ASSERT_TRUE(t.trimmed()) << t.solve.message;
+  ASSERT_TRUE(t.ok()) << t.solve.message;
   EXPECT_NEAR(t.point->controls.thrust_N, Nt33a().thrust.max_thrust_N, 1e-6 * Nt33a().thrust.max_thrust_N);
   EXPECT_GT(t.point->flight_path_angle_rad, 0.05);
   // Any steeper climb must need more thrust than the engine has.
   TrimProblem steeper = TrimProblem::Make(Nt33a(), Manoeuvre::kStraight, 0.0, c.problem.airspeed_m_s,
                                           t.point->flight_path_angle_rad + 0.01);
-  EXPECT_FALSE(Trim(Nt33a(), steeper, SolverId::kNewton).trimmed());
+  EXPECT_FALSE(Trim(Nt33a(), steeper, SolverId::kNewton).ok());
 }
 
 TEST(TrimSolvers, SteadyTurnSatisfiesTheCentripetalBalanceInNed) {
@@ -136,7 +136,7 @@ TEST(TrimSolvers, SteadyTurnSatisfiesTheCentripetalBalanceInNed) {
   // omega x v (omega about NED down), whatever the coordination rule.
   for (const char* name : {"turn_bank_30deg", "turn_rate_3deg_s", "turn_ball_centred", "climbing_turn"}) {
     const TrimResult t = Trim(Nt33a(), CaseNamed(name).problem, SolverId::kNewton);
-    ASSERT_TRUE(t.trimmed()) << name;
+    ASSERT_TRUE(t.ok()) << name;
     const TrimPoint& p = *t.point;
     const double omega = p.z[static_cast<int>(TrimVariable::kTurnRate)];
     const AeroState<double> s = Nt33a().Aerodynamics<double>(p.velocity_body_m_s, p.rates_body_rad_s, p.altitude_m,
@@ -156,8 +156,8 @@ TEST(TrimSolvers, CeresConvergenceWithAResidualAboveToleranceIsNotATrim) {
   // Far beyond the thrust limit Ceres stops at a least-squares minimum and reports CONVERGENCE;
   // that point must not be returned as a trim.
   const TrimResult t = Trim(Nt33a(), CaseNamed("beyond_thrust_limit").problem, SolverId::kCeres);
-  EXPECT_FALSE(t.trimmed());
-  EXPECT_GT(t.solve.residual_norm, t.problem.tolerance);
+  EXPECT_FALSE(t.ok());
+  EXPECT_GT(t.solve.residual, t.problem.tolerance);
   if (t.solve.native_status == "CONVERGENCE") EXPECT_EQ(t.solve.status, SolveStatus::kResidualTooLarge);
 }
 
@@ -177,7 +177,7 @@ TEST(TrimSolvers, IpoptWithTheProgramsExactJacobianTrimsToTheSamePoint) {
     exact.ipopt_exact_jacobian = true;
     const TrimResult reference = Trim(Nt33a(), CaseNamed(name).problem, SolverId::kNewton);
     const TrimResult t = Trim(Nt33a(), CaseNamed(name).problem, SolverId::kIpopt, exact);
-    ASSERT_TRUE(reference.trimmed() && t.trimmed()) << name << ": " << t.solve.message;
+    ASSERT_TRUE(reference.ok() && t.ok()) << name << ": " << t.solve.message;
     EXPECT_NE(t.solve.method.find("exact Jacobian"), std::string::npos) << t.solve.method;
     for (int i = 0; i < kNumTrimVariables; ++i) {
       const double scale = i == static_cast<int>(TrimVariable::kThrust) ? 1e4 : 1.0;
@@ -188,9 +188,9 @@ TEST(TrimSolvers, IpoptWithTheProgramsExactJacobianTrimsToTheSamePoint) {
 
 TEST(TrimSolvers, ResultDefaultsReadAsFailure) {
   const SolveResult r;
-  EXPECT_FALSE(r.converged());
+  EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.status, SolveStatus::kNotRun);
-  EXPECT_FALSE(std::isfinite(r.residual_norm));
+  EXPECT_FALSE(std::isfinite(r.residual));
 }
 
 TEST(TrimSolvers, ReportsEvidenceWithEveryResult) {

@@ -110,7 +110,7 @@ std::vector<Case> EdgeCases() {
                      rb::ToString(h.status)});
       }
       Eigen::MatrixXd a = Eigen::Vector2d(-1e-12, -1e12).asDiagonal();
-      f.push_back({"diag(-1e-12, -1e12)", rb::ToString(rb::CertifyStability(a, false).verdict), "stable", ""});
+      f.push_back({"diag(-1e-12, -1e12)", rb::ToString(rb::CertifyStability(a, galata::TimeDomain::kContinuous).verdict), "stable", ""});
       return f;
     };
     cases.push_back(c);

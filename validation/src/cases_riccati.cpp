@@ -61,13 +61,13 @@ CollectionSummary Summarise(const std::vector<ric::BenchmarkExample>& set) {
     ++s.examples;
     if (run.outcome_as_expected) ++s.as_expected;
     else s.unexpected.push_back(e.label);
-    if (!run.result.solved()) {
+    if (!run.result.ok()) {
       ++s.refused;
       ++s.refusals[ric::ToString(run.result.status)];
       continue;
     }
     ++s.solved;
-    const double res = run.result.normalized_residual;
+    const double res = run.result.residual;
     s.residual_of[e.label] = res;
     if (res >= s.worst_residual) {
       s.worst_residual = res;
@@ -164,14 +164,14 @@ std::vector<Case> RiccatiCases() {
       std::vector<Figure> f;
       const ric::RiccatiResult care = ric::SolveCare(M1(1.0), M1(1.0), M1(1.0), M1(1.0));
       const double care_exact = 1.0 + std::sqrt(2.0);
-      f.push_back({"scalar CARE a = b = q = r = 1: X", care.solved() ? Sig((*care.solution)(0, 0), 16) : "not solved",
+      f.push_back({"scalar CARE a = b = q = r = 1: X", care.ok() ? Sig((*care.solution)(0, 0), 16) : "not solved",
                    "1 + sqrt(2) = " + Sig(care_exact, 16),
-                   care.solved() ? Sig(std::abs((*care.solution)(0, 0) - care_exact) / care_exact, 2) + " relative" : ""});
+                   care.ok() ? Sig(std::abs((*care.solution)(0, 0) - care_exact) / care_exact, 2) + " relative" : ""});
       const ric::RiccatiResult dare = ric::SolveDare(M1(2.0), M1(1.0), M1(1.0), M1(1.0));
       const double dare_exact = 2.0 + std::sqrt(5.0);
-      f.push_back({"scalar DARE a = 2, b = q = r = 1: X", dare.solved() ? Sig((*dare.solution)(0, 0), 16) : "not solved",
+      f.push_back({"scalar DARE a = 2, b = q = r = 1: X", dare.ok() ? Sig((*dare.solution)(0, 0), 16) : "not solved",
                    "2 + sqrt(5) = " + Sig(dare_exact, 16),
-                   dare.solved() ? Sig(std::abs((*dare.solution)(0, 0) - dare_exact) / dare_exact, 2) + " relative" : ""});
+                   dare.ok() ? Sig(std::abs((*dare.solution)(0, 0) - dare_exact) / dare_exact, 2) + " relative" : ""});
       MatrixXd a(2, 2), b(2, 1), exact(2, 2);
       a << 0, 1, 0, 0;
       b << 0, 1;

@@ -506,7 +506,7 @@ std::vector<Case> RobustnessCases() {
         o.grid.high_rad_s = 100.0;
         const PeakSearchResult r = SearchPeak(q, o);
         f.push_back({name + ": grid (8 points/decade, no mode packing)", Sig(r.grid.value, 12), Sig(exact, 12),
-                     "lower bound, " + std::to_string(r.grid.points) + " points"});
+                     "lower bound, " + std::to_string(r.grid.evaluations) + " points"});
         f.push_back({name + ": after NLopt", Sig(r.refined.value, 12), Sig(exact, 12),
                      "lower bound, relative shortfall " + Sig(Rel(r.refined.value, exact), 2)});
         f.push_back({name + ": level-set check", Sig(r.peak.value, 12), Sig(exact, 12),

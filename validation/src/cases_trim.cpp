@@ -60,7 +60,7 @@ std::vector<Case> TrimCases() {
     c.measure = [] {
       const auto& r = Nt33aChain();
       std::vector<Figure> f = Figures(Nt33aTrimComparisons());
-      f.push_back({"trim residual max |r|", Sig(r.trim.solve.residual_norm, 2), "tolerance 1e-12",
+      f.push_back({"trim residual max |r|", Sig(r.trim.solve.residual, 2), "tolerance 1e-12",
                    r.trim.solve.solver + ", " + std::to_string(r.trim.solve.iterations) + " iterations"});
       f.push_back({"alpha (deg)", Sig(r.alpha_deg, 6), "2.20 (Table II-2)",
                    "difference " + Sig(r.alpha_deg - 2.2, 3) + " deg"});

@@ -62,7 +62,7 @@ const Nt33aChainResult& Nt33aChain() {
                                             fc.flight_path_angle_rad);
     problem.tolerance = 1e-12;
     c.trim = Trim(c.model, problem, SolverId::kCeres);
-    if (!c.trim.trimmed()) throw std::runtime_error("NT-33A: the reference trim did not converge: " + c.trim.solve.message);
+    if (!c.trim.ok()) throw std::runtime_error("NT-33A: the reference trim did not converge: " + c.trim.solve.message);
     const TrimPoint& t = *c.trim.point;
     c.linearization = Linearize(c.model, FlightStateAt(t), FlightInputsAt(t), LinearizationMethod::kAutodiff);
     c.longitudinal = LongitudinalSubsystem(c.linearization);

@@ -27,8 +27,8 @@ RiccatiRouteComparison Compare(const riccati::BenchmarkExample& e) {
   const bool continuous = e.collection == riccati::Collection::kCarex;
   const riccati::RiccatiResult direct = continuous ? riccati::SolveCare(e.A, e.B, e.Q, e.R, e.S)
                                                    : riccati::SolveDare(e.A, e.B, e.Q, e.R, e.S);
-  c.direct_solved = direct.solved();
-  c.direct_normalized_residual = direct.normalized_residual;
+  c.direct_solved = direct.ok();
+  c.direct_normalized_residual = direct.residual;
   c.direct_condition_estimate = direct.condition_estimate;
 
   const Program program = MakeRiccatiInequalityProgram(
@@ -43,7 +43,7 @@ RiccatiRouteComparison Compare(const riccati::BenchmarkExample& e) {
 
   c.relative_difference = std::numeric_limits<double>::quiet_NaN();
   c.agreement_bound = std::numeric_limits<double>::quiet_NaN();
-  if (c.direct_solved && s.converged()) {
+  if (c.direct_solved && s.ok()) {
     const Eigen::MatrixXd x = RiccatiSolutionFromProgram(c.n, *s.solution);
     const Eigen::MatrixXd& reference = *direct.solution;
     const double scale = reference.norm();
@@ -55,7 +55,7 @@ RiccatiRouteComparison Compare(const riccati::BenchmarkExample& e) {
                    : riccati::DareResidual(e.A, e.B, e.Q, e.R, e.S, Eigen::MatrixXd(), x);
     c.ipopt_normalized_residual = r.normalized;
     const double cond = std::isfinite(direct.condition_estimate) ? direct.condition_estimate : 1.0;
-    c.agreement_bound = 10.0 * cond * (r.normalized + direct.normalized_residual) + 1e-14;
+    c.agreement_bound = 10.0 * cond * (r.normalized + direct.residual) + 1e-14;
   }
   return c;
 }

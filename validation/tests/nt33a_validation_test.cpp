@@ -20,8 +20,8 @@ void ExpectAllPass(const std::vector<Comparison>& comparisons, std::size_t expec
 
 TEST(Nt33aChain, TrimResidualIsAtMachinePrecision) {
   const auto& r = Nt33aChain();
-  ASSERT_TRUE(r.trim.trimmed()) << r.trim.solve.message;
-  EXPECT_LE(r.trim.solve.residual_norm, 1e-12);
+  ASSERT_TRUE(r.trim.ok()) << r.trim.solve.message;
+  EXPECT_LE(r.trim.solve.residual, 1e-12);
 }
 
 TEST(Nt33aChain, TrimSatisfiesTheClosedFormForceBalance) {

@@ -32,6 +32,13 @@ nlohmann::json EigenvaluesJson(const Eigen::VectorXcd& v) {
   return j;
 }
 
+nlohmann::json RoutesJson(const std::vector<Route>& routes) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Route& r : routes)
+    j.push_back({{"method", r.method}, {"outcome", ToString(r.outcome)}, {"message", r.message}});
+  return j;
+}
+
 std::string StabilityField(AnalysisStatus status, robustness::StabilityVerdict v) {
   return status == AnalysisStatus::kIllPosed ? "not_well_posed" : ToString(v);
 }
@@ -44,11 +51,12 @@ nlohmann::json ToJson(const robustness::HinfNormResult& r) {
                       {"upper_bound", JsonNumber(r.upper_bound)},
                       {"is_exact", r.is_exact},
                       {"method", r.method},
-                      {"relative_tolerance", r.relative_tolerance},
+                      {"relative_tolerance", r.tolerance},
                       {"iterations", r.iterations},
                       {"evaluations", r.evaluations},
-                      {"band_rad_s", {r.band_low_rad_s, JsonNumber(r.band_high_rad_s)}}};
-  if (!r.note.empty()) j["note"] = r.note;
+                      {"band_rad_s", {r.band_low_rad_s, JsonNumber(r.band_high_rad_s)}},
+                      {"outcome", ToString(r.outcome())}};
+  if (!r.message.empty()) j["note"] = r.message;
   return j;
 }
 
@@ -57,7 +65,7 @@ nlohmann::json ToJson(const robustness::Peak& p) {
           {"frequency_rad_s", JsonNumber(p.frequency_rad_s)}, {"method", p.method},
           {"bound", ToString(p.bound)},         {"is_exact", p.is_exact()},
           {"band_rad_s", {p.band_low_rad_s, JsonNumber(p.band_high_rad_s)}},
-          {"points", p.points}};
+          {"points", p.evaluations}, {"outcome", ToString(p.outcome())}};
 }
 
 nlohmann::json ToJson(const PeakSearchResult& r) {
@@ -67,6 +75,7 @@ nlohmann::json ToJson(const PeakSearchResult& r) {
 nlohmann::json ToJson(const robustness::MarginReport& r) {
   nlohmann::json j;
   j["status"] = ToString(r.status);
+  j["outcome"] = ToString(r.outcome());
   j["gain_margins"] = nlohmann::json::array();
   for (const auto& g : r.gain_margins)
     j["gain_margins"].push_back({{"value", JsonNumber(g.value)}, {"value_db", JsonNumber(g.value_db)},
@@ -108,12 +117,14 @@ nlohmann::json ToJson(const robustness::DiskMarginResult& d) {
           {"closed_loop_stable", d.closed_loop_stable},
           {"closed_loop_stability", StabilityField(d.status, d.closed_loop_stability)},
           {"evidence", ToJson(d.norm)},
-          {"note", d.note}};
+          {"note", d.message},
+          {"outcome", ToString(d.outcome())}};
 }
 
 nlohmann::json ToJson(const robustness::SensitivityReport& r) {
   nlohmann::json j;
   j["status"] = ToString(r.status);
+  j["outcome"] = ToString(r.outcome());
   j["ms"] = JsonNumber(r.ms);
   j["ms_frequency_rad_s"] = JsonNumber(r.ms_frequency_rad_s);
   j["mt"] = JsonNumber(r.mt);
@@ -132,21 +143,23 @@ nlohmann::json ToJson(const robustness::SensitivityReport& r) {
     j["guaranteed_margins"] = nullptr;
     j["guaranteed_margins_refused"] = g.reason;
   }
-  if (!r.note.empty()) j["note"] = r.note;
+  if (!r.message.empty()) j["note"] = r.message;
   return j;
 }
 
 nlohmann::json ToJson(const riccati::RiccatiResult& r, const JsonOptions& options) {
   nlohmann::json j;
   j["status"] = riccati::ToString(r.status);
-  j["solved"] = r.solved();
+  j["outcome"] = ToString(r.outcome());
+  j["solved"] = r.ok();
   j["message"] = r.message;
-  j["normalized_residual"] = JsonNumber(r.normalized_residual);
-  j["residual_tolerance"] = r.residual_tolerance;
+  j["normalized_residual"] = JsonNumber(r.residual);
+  j["residual_tolerance"] = r.tolerance;
   j["condition_estimate"] = JsonNumber(r.condition_estimate);
   j["closed_loop_eigenvalues"] = EigenvaluesJson(r.closed_loop_eigenvalues);
   j["method"] = r.method;
-  j["iterations"] = r.refinement_iterations;
+  j["iterations"] = r.iterations;
+  j["routes"] = RoutesJson(r.routes);
   if (options.include_timing) j["wall_time_s"] = r.wall_time_s;
   return j;
 }
@@ -172,13 +185,14 @@ nlohmann::json ToJson(const TrimResult& t, const JsonOptions& options) {
   nlohmann::json j;
   j["solver"] = s.solver;
   j["status"] = ToString(s.status);
-  j["converged"] = t.trimmed();
+  j["outcome"] = ToString(t.outcome());
+  j["converged"] = t.ok();
   j["native_status"] = s.native_status;
   j["message"] = s.message;
   j["method"] = s.method;
   j["iterations"] = s.iterations;
   j["evaluations"] = s.evaluations;
-  j["residual_norm"] = JsonNumber(s.residual_norm);
+  j["residual_norm"] = JsonNumber(s.residual);
   j["tolerance"] = s.tolerance;
   if (options.include_timing) j["wall_time_s"] = s.wall_time_s;
   j["manoeuvre"] = ToString(t.problem.manoeuvre);

@@ -69,7 +69,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
                  const Coefficients& s, RiccatiMethod method, const RiccatiOptions& options) {
   Attempt attempt;
   RiccatiResult& result = attempt.result;
-  result.residual_tolerance = options.residual_tolerance;
+  result.tolerance = options.residual_tolerance;
   result.method_used = method;
   const bool care = equation == Equation::kCare;
   const Eigen::Index n = c.A.rows();
@@ -119,7 +119,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
       const double shown = care ? worst * scaling.alpha : worst;
       result.status = RiccatiStatus::kNotFoundToAccuracy;
       result.unverified_candidate = 0.5 * (best.X + best.X.transpose());
-      result.normalized_residual = best.normalized();
+      result.residual = best.normalized();
       result.residual_precision = precision;
       result.method += "; refinement: not started";
       result.message =
@@ -247,7 +247,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
     }
     break;
   }
-  result.refinement_iterations = chord_steps + newton_steps;
+  result.iterations = chord_steps + newton_steps;
   result.newton_steps = newton_steps;
   result.method += "; refinement: " + std::to_string(chord_steps) + " chord + " +
                    std::to_string(newton_steps) + (care ? " Kleinman" : " Hewer") + " steps";
@@ -256,7 +256,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
   // Verification in the caller's coordinates: residual, gain, closed-loop eigenvalues.
   const Eigen::MatrixXd X = 0.5 * (best.X + best.X.transpose());
   result.unverified_candidate = X;
-  result.normalized_residual = best.normalized();
+  result.residual = best.normalized();
   result.residual_precision = precision;
   result.normalized_residual_double =
       precision == ResidualPrecision::kDouble
@@ -289,7 +289,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
                                  "computed X is not stable (") +
                      (care ? "max Re(lambda) = " : "max |lambda| = ") +
                      Sig(care ? -result.stability_margin : 1.0 - result.stability_margin) +
-                     "); normalized residual " + Sig(result.normalized_residual) +
+                     "); normalized residual " + Sig(result.residual) +
                      ", tolerance " + Sig(options.residual_tolerance);
     return attempt;
   }
@@ -302,10 +302,10 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
       inverse_norm = estimate_inverse_norm(chord);
   }
   result.condition_estimate = condition(best);
-  if (!(result.normalized_residual <= options.residual_tolerance)) {
+  if (!(result.residual <= options.residual_tolerance)) {
     result.status = RiccatiStatus::kResidualTooLarge;
     result.message = "not found to the required accuracy: the stabilising candidate's "
-                     "normalized residual " + Sig(result.normalized_residual) +
+                     "normalized residual " + Sig(result.residual) +
                      " exceeds the tolerance " + Sig(options.residual_tolerance) +
                      " (condition estimate " + Sig(result.condition_estimate) +
                      ", stability margin " + Sig(result.stability_margin) +
@@ -317,7 +317,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
   result.solution = X;
   result.gain = K;
   result.message = "stabilising solution verified: normalized residual " +
-                   Sig(result.normalized_residual) + " (" + ToString(precision) +
+                   Sig(result.residual) + " (" + ToString(precision) +
                    "), stability margin " + Sig(result.stability_margin);
   return attempt;
 }

@@ -8,7 +8,7 @@ namespace galata::riccati {
 namespace {
 LqrResult FromRiccati(RiccatiResult riccati) {
   LqrResult out;
-  if (riccati.solved()) {
+  if (riccati.ok()) {
     out.gain = riccati.gain;
     out.solution = riccati.solution;
     out.closed_loop_poles = riccati.closed_loop_eigenvalues;

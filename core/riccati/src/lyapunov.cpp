@@ -48,12 +48,12 @@ double NormalizedResidual(Kind kind, const Eigen::MatrixXd& A, const Eigen::Matr
 LyapunovResult Solve(Kind kind, const Eigen::MatrixXd& A, const Eigen::MatrixXd& Qin,
                      const Eigen::MatrixXd* E, double tolerance) {
   LyapunovResult result;
-  result.residual_tolerance = tolerance;
+  result.tolerance = tolerance;
   const Eigen::MatrixXd Q = 0.5 * (Qin + Qin.transpose());
   if (A.rows() == 0) {
     result.status = LyapunovStatus::kSolved;
     result.solution = Eigen::MatrixXd(0, 0);
-    result.normalized_residual = 0.0;
+    result.residual = 0.0;
     result.message = "empty equation";
     return result;
   }
@@ -71,7 +71,7 @@ LyapunovResult Solve(Kind kind, const Eigen::MatrixXd& A, const Eigen::MatrixXd&
     result.message = "the computed solution has non-finite entries";
     return result;
   }
-  result.normalized_residual = NormalizedResidual(kind, A, Q, E, X);
+  result.residual = NormalizedResidual(kind, A, Q, E, X);
   if (core.perturbed) {
     result.status = LyapunovStatus::kSingular;
     result.message = kind == Kind::kContinuous
@@ -80,7 +80,7 @@ LyapunovResult Solve(Kind kind, const Eigen::MatrixXd& A, const Eigen::MatrixXd&
                            "product one";
     return result;
   }
-  if (!(result.normalized_residual <= tolerance)) {
+  if (!(result.residual <= tolerance)) {
     result.status = LyapunovStatus::kResidualTooLarge;
     result.message = "normalized residual above the tolerance";
     return result;

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -42,10 +44,13 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
   const auto start = std::chrono::steady_clock::now();
   auto finish = [&](RiccatiResult r) {
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.residual_measure = "||Res(X)||_F / sum of the Frobenius norms of the terms";
+    if (r.method_used != RiccatiMethod::kAuto)
+      r.routes.push_back({ToString(r.method_used), r.outcome(), std::string()});
     return r;
   };
   RiccatiResult early;
-  early.residual_tolerance = options.residual_tolerance;
+  early.tolerance = options.residual_tolerance;
   const bool care = equation == Equation::kCare;
   const Eigen::Index n = c.A.rows();
 
@@ -113,29 +118,28 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
   }
 
   Attempt attempt = RunRoute(equation, c, scaling, s, method, options);
+  std::vector<Route> routes;  // the routes left behind, in order
   auto fall_back = [&](RiccatiMethod next) {
     const std::string first = attempt.result.method + ": " + attempt.result.message;
-    const RiccatiMethod from =
-        attempt.result.fallback_used ? attempt.result.fallback_from : attempt.result.method_used;
+    routes.push_back({ToString(attempt.result.method_used), attempt.result.outcome(),
+                      attempt.result.message});
     attempt = RunRoute(equation, c, scaling, s, next, options);
     attempt.result.method += " (after " + first + ")";
-    attempt.result.fallback_used = true;
-    attempt.result.fallback_from = from;
   };
   // A doubling's answer is kept only at the accuracy the direct routes reach: on
   // ill-conditioned problems its X can stay above that even after refinement (CAREX 4.1 at
   // n = 21; ADR 0003). A failed or less accurate doubling of the CARE hands
   // over to the Hamiltonian Schur form (its direct route when E = I and R is positive
   // definite, the doubling's domain), of the DARE to the pencil QZ below.
-  if (method == RiccatiMethod::kDoubling && attempt.result.solved() &&
-      attempt.result.normalized_residual > kDoublingAcceptedResidual) {
+  if (method == RiccatiMethod::kDoubling && attempt.result.ok() &&
+      attempt.result.residual > kDoublingAcceptedResidual) {
     attempt.result.status = RiccatiStatus::kResidualTooLarge;
-    attempt.result.message = "normalized residual " + Sig(attempt.result.normalized_residual) +
+    attempt.result.message = "normalized residual " + Sig(attempt.result.residual) +
                              " above the direct routes' " + Sig(kDoublingAcceptedResidual);
     attempt.result.solution.reset();
     attempt.result.gain.reset();
   }
-  if (automatic && care && method == RiccatiMethod::kDoubling && !attempt.result.solved())
+  if (automatic && care && method == RiccatiMethod::kDoubling && !attempt.result.ok())
     fall_back(RiccatiMethod::kHamiltonianSchur);
   // A faster route whose answer fails verification is not the last word: QZ of the pencil is
   // the robust route. It is not run after the Hamiltonian Schur form when that form decided
@@ -152,9 +156,10 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
          attempt.uncertified_split)) ||
        attempt.ill_conditioned_basis);
   if (automatic && attempt.result.method_used != RiccatiMethod::kExtendedPencil &&
-      !attempt.result.solved() && !hamiltonian_final)
+      !attempt.result.ok() && !hamiltonian_final)
     fall_back(RiccatiMethod::kExtendedPencil);
   RiccatiResult result = attempt.result;
+  result.routes = std::move(routes);
   // Why: a mode uncontrollable (unobservable) to within rounding names a certified status;
   // otherwise the least controllable mode beyond the boundary is part of the evidence.
   if (result.status == RiccatiStatus::kEigenvaluesOnBoundary ||

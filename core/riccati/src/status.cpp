@@ -38,6 +38,35 @@ const char* ToString(LyapunovStatus status) {
   return "unknown";
 }
 
+Outcome ToOutcome(RiccatiStatus status) {
+  switch (status) {
+    case RiccatiStatus::kNotRun: return Outcome::kNotRun;
+    case RiccatiStatus::kSolved: return Outcome::kOk;
+    case RiccatiStatus::kResidualTooLarge: return Outcome::kResidualTooLarge;
+    case RiccatiStatus::kNotFoundToAccuracy: return Outcome::kNotCertified;
+    case RiccatiStatus::kNotStabilisable:
+    case RiccatiStatus::kNotDetectable:
+    case RiccatiStatus::kEigenvaluesOnBoundary:
+    case RiccatiStatus::kNoStabilisingSolution: return Outcome::kNoSolution;
+    case RiccatiStatus::kSingularR:
+    case RiccatiStatus::kIndefiniteR:
+    case RiccatiStatus::kSingularE: return Outcome::kNotApplicable;
+    case RiccatiStatus::kNumericalFailure: return Outcome::kNumericalFailure;
+  }
+  return Outcome::kNotRun;
+}
+
+Outcome ToOutcome(LyapunovStatus status) {
+  switch (status) {
+    case LyapunovStatus::kNotRun: return Outcome::kNotRun;
+    case LyapunovStatus::kSolved: return Outcome::kOk;
+    case LyapunovStatus::kResidualTooLarge: return Outcome::kResidualTooLarge;
+    case LyapunovStatus::kSingular: return Outcome::kNotCertified;
+    case LyapunovStatus::kNumericalFailure: return Outcome::kNumericalFailure;
+  }
+  return Outcome::kNotRun;
+}
+
 const char* ToString(RiccatiMethod method) {
   switch (method) {
     case RiccatiMethod::kAuto: return "auto";

@@ -50,7 +50,7 @@ TEST_P(CareRoutes, ScalarEquationMatchesTheClosedForm) {
       EXPECT_NE(res.message.find("does not stabilise"), std::string::npos) << res.message;
       continue;
     }
-    ASSERT_TRUE(res.solved()) << res.message;
+    ASSERT_TRUE(res.ok()) << res.message;
     const double x = (a + std::sqrt(a * a + b * b * q / r)) * r / (b * b);
     // Forward error within the first-order bound condition * eps (times a safety of 10).
     EXPECT_NEAR((*res.solution)(0, 0), x, 10.0 * res.condition_estimate * 2.2e-16 * x)
@@ -63,10 +63,10 @@ TEST_P(CareRoutes, ScalarEquationMatchesTheClosedForm) {
 TEST_P(CareRoutes, SolutionIsSymmetricStabilisingAndHasARoundingLevelResidual) {
   const Plant p;
   const RiccatiResult r = SolveCare(p.A, p.B, p.Q, p.R, p.S, With(GetParam()));
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const MatrixXd& X = *r.solution;
   EXPECT_TRUE(MatrixNear(X, X.transpose(), 0.0, 0.0));
-  EXPECT_LT(r.normalized_residual, 1e-15);
+  EXPECT_LT(r.residual, 1e-15);
   const MatrixXd K = p.R.llt().solve(p.B.transpose() * X + p.S.transpose());
   EXPECT_TRUE(MatrixNear(*r.gain, K, 0.0, 1e-14));
   EXPECT_LT(testing::MaxRealPart(p.A - p.B * K), 0.0);
@@ -84,7 +84,7 @@ TEST_P(CareRoutes, CrossTermEqualsTheEquivalentProblemWithoutIt) {
   const MatrixXd Qhat = p.Q - p.S * p.R.llt().solve(p.S.transpose());
   const RiccatiResult with_s = SolveCare(p.A, p.B, p.Q, p.R, p.S, With(GetParam()));
   const RiccatiResult without = SolveCare(Ahat, p.B, Qhat, p.R, With(GetParam()));
-  ASSERT_TRUE(with_s.solved() && without.solved());
+  ASSERT_TRUE(with_s.ok() && without.ok());
   EXPECT_TRUE(MatrixNear(*with_s.solution, *without.solution, 0.0, 1e-13));
 }
 
@@ -106,7 +106,7 @@ TEST(Care, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfTh
   for (auto method :
        {RiccatiMethod::kHamiltonianSchur, RiccatiMethod::kExtendedPencil, RiccatiMethod::kDoubling}) {
     const RiccatiResult r = SolveCare(p.A, p.B, p.Q, p.R, p.S, With(method));
-    ASSERT_TRUE(r.solved()) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     SCOPED_TRACE(ToString(method));
     testing::ExpectInverseNormEstimateWithinAFactorOfThree(
         r, CareResidual(p.A, p.B, p.Q, p.R, p.S, {}, *r.solution).terms_norm,
@@ -122,11 +122,11 @@ TEST(Care, DescriptorEqualsTheEquivalentStandardProblem) {
   const MatrixXd Ei = E.inverse();
   const RiccatiResult descriptor = SolveCare(p.A, p.B, p.Q, p.R, p.S, E);
   const RiccatiResult standard = SolveCare(Ei * p.A, Ei * p.B, p.Q, p.R, p.S);
-  ASSERT_TRUE(descriptor.solved()) << descriptor.message;
-  ASSERT_TRUE(standard.solved()) << standard.message;
+  ASSERT_TRUE(descriptor.ok()) << descriptor.message;
+  ASSERT_TRUE(standard.ok()) << standard.message;
   EXPECT_EQ(descriptor.method_used, RiccatiMethod::kExtendedPencil);
   EXPECT_TRUE(MatrixNear(*descriptor.solution, Ei.transpose() * *standard.solution * Ei, 0.0, 1e-13));
-  EXPECT_LT(descriptor.normalized_residual, 1e-15);
+  EXPECT_LT(descriptor.residual, 1e-15);
 }
 
 TEST(Care, UncontrollableUnstableModeIsReportedAsNotStabilisable) {
@@ -188,7 +188,7 @@ TEST(Care, UnverifiedCandidateIsKeptButNotReturnedAsAnAnswer) {
   EXPECT_FALSE(r.solution.has_value());
   EXPECT_FALSE(r.gain.has_value());
   EXPECT_EQ(r.unverified_candidate.rows(), 4);
-  EXPECT_GT(r.normalized_residual, 0.0);
+  EXPECT_GT(r.residual, 0.0);
 }
 
 TEST(Care, NewtonRefinementImprovesAnIllConditionedSolution) {
@@ -203,17 +203,24 @@ TEST(Care, NewtonRefinementImprovesAnIllConditionedSolution) {
   raw.refine = false;
   const RiccatiResult unrefined = SolveCare(A, B, Q, M1(1.0), raw);
   const RiccatiResult refined = SolveCare(A, B, Q, M1(1.0));
-  ASSERT_TRUE(refined.solved()) << refined.message;
-  EXPECT_GT(refined.refinement_iterations, 0);
-  EXPECT_LT(refined.normalized_residual, 1e-15);
-  EXPECT_LT(refined.normalized_residual, 1e-3 * unrefined.normalized_residual);
+  ASSERT_TRUE(refined.ok()) << refined.message;
+  EXPECT_GT(refined.iterations, 0);
+  EXPECT_LT(refined.residual, 1e-15);
+  EXPECT_LT(refined.residual, 1e-3 * unrefined.residual);
   for (std::size_t k = 1; k < refined.residual_history.size(); ++k)
     EXPECT_LT(refined.residual_history[k], refined.residual_history[k - 1]);
   // kAuto tries the doubling first at this size (ADR 0003); here its X stays above the
   // residual a doubling's answer must meet, and the Hamiltonian Schur form replaces it.
-  EXPECT_TRUE(refined.fallback_used) << refined.method;
-  EXPECT_EQ(refined.fallback_from, RiccatiMethod::kDoubling);
+  EXPECT_TRUE(refined.fell_back()) << refined.method;
+  EXPECT_EQ(refined.routes.front().method, std::string(ToString(RiccatiMethod::kDoubling)));
   EXPECT_EQ(refined.method_used, RiccatiMethod::kHamiltonianSchur);
+  // The fallback chain as evidence: the doubling left with its reason, the Schur form answered.
+  ASSERT_EQ(refined.routes.size(), 2u);
+  EXPECT_EQ(refined.routes.front().outcome, Outcome::kResidualTooLarge);
+  EXPECT_FALSE(refined.routes.front().message.empty());
+  EXPECT_EQ(refined.routes.back().method, std::string(ToString(RiccatiMethod::kHamiltonianSchur)));
+  EXPECT_EQ(refined.routes.back().outcome, Outcome::kOk);
+  EXPECT_TRUE(refined.ok());
 }
 
 // A dense CARE with uniform entries from std::mt19937 (whose sequence the standard fixes) on
@@ -231,12 +238,12 @@ TEST(Care, AutomaticRouteFollowsTheMeasuredCrossover) {
       for (int i = 0; i < n; ++i) B(i, j) = uniform();
     const RiccatiResult r = SolveCare(A, B, MatrixXd::Identity(n, n), MatrixXd::Identity(m, m));
     SCOPED_TRACE("n = " + std::to_string(n));
-    ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_FALSE(r.fallback_used) << r.method;
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_FALSE(r.fell_back()) << r.method;
     EXPECT_EQ(r.method_used, n < 20 ? RiccatiMethod::kHamiltonianSchur : RiccatiMethod::kDoubling)
         << r.method;
     EXPECT_EQ(r.doubling_steps > 0, n >= 20);
-    EXPECT_LT(r.normalized_residual, 1e-14);
+    EXPECT_LT(r.residual, 1e-14);
   }
 }
 

@@ -46,7 +46,7 @@ TEST_P(DareRoutes, ScalarEquationMatchesTheClosedForm) {
   for (const auto& [a, b, q, r] : {std::tuple{0.5, 1.0, 1.0, 1.0}, std::tuple{2.0, 0.5, 3.0, 0.1},
                                    std::tuple{-1.5, 2.0, 0.5, 4.0}, std::tuple{1.0, 1.0, 1.0, 1.0}}) {
     const RiccatiResult res = SolveDare(M1(a), M1(b), M1(q), M1(r), With(GetParam()));
-    ASSERT_TRUE(res.solved()) << res.message;
+    ASSERT_TRUE(res.ok()) << res.message;
     const double t = r * (a * a - 1.0) + q * b * b;
     const double x = (t + std::sqrt(t * t + 4.0 * b * b * q * r)) / (2.0 * b * b);
     EXPECT_NEAR((*res.solution)(0, 0), x, 10.0 * res.condition_estimate * 2.2e-16 * x) << "a=" << a;
@@ -57,10 +57,10 @@ TEST_P(DareRoutes, ScalarEquationMatchesTheClosedForm) {
 TEST_P(DareRoutes, SolutionIsSymmetricStabilisingAndHasARoundingLevelResidual) {
   const Plant p;
   const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, p.S, With(GetParam()));
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const MatrixXd& X = *r.solution;
   EXPECT_TRUE(MatrixNear(X, X.transpose(), 0.0, 0.0));
-  EXPECT_LT(r.normalized_residual, 1e-15);
+  EXPECT_LT(r.residual, 1e-15);
   const MatrixXd K = (p.R + p.B.transpose() * X * p.B)
                          .llt()
                          .solve(p.B.transpose() * X * p.A + p.S.transpose());
@@ -76,7 +76,7 @@ TEST_P(DareRoutes, CrossTermEqualsTheEquivalentProblemWithoutIt) {
   const MatrixXd Qhat = p.Q - p.S * p.R.llt().solve(p.S.transpose());
   const RiccatiResult with_s = SolveDare(p.A, p.B, p.Q, p.R, p.S, With(GetParam()));
   const RiccatiResult without = SolveDare(Ahat, p.B, Qhat, p.R, With(GetParam()));
-  ASSERT_TRUE(with_s.solved() && without.solved());
+  ASSERT_TRUE(with_s.ok() && without.ok());
   EXPECT_TRUE(MatrixNear(*with_s.solution, *without.solution, 0.0, 1e-13));
 }
 
@@ -87,7 +87,7 @@ TEST_P(DareRoutes, ZeroStateMatrixGivesXEqualToQ) {
   const MatrixXd B = (MatrixXd(3, 2) << 1.0, 0.0, 0.5, 2.0, 0.0, 1.0).finished();
   const MatrixXd Q = (MatrixXd(3, 3) << 2.0, 0.3, 0.0, 0.3, 1.0, 0.1, 0.0, 0.1, 4.0).finished();
   const RiccatiResult r = SolveDare(A, B, Q, MatrixXd::Identity(2, 2), With(GetParam()));
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, Q, 0.0, 1e-15));
   EXPECT_TRUE(MatrixNear(*r.gain, MatrixXd::Zero(2, 3), 1e-15, 0.0));
   EXPECT_LT(r.closed_loop_eigenvalues.cwiseAbs().maxCoeff(), 1e-15);
@@ -111,7 +111,7 @@ TEST(Dare, ConditionEstimateBoundsTheExactOperatorNormFromBelowWithinAFactorOfTh
   for (auto method :
        {RiccatiMethod::kCayleySchur, RiccatiMethod::kExtendedPencil, RiccatiMethod::kDoubling}) {
     const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, p.S, With(method));
-    ASSERT_TRUE(r.solved()) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     SCOPED_TRACE(ToString(method));
     testing::ExpectInverseNormEstimateWithinAFactorOfThree(
         r, DareResidual(p.A, p.B, p.Q, p.R, p.S, {}, *r.solution).terms_norm,
@@ -160,10 +160,10 @@ TEST(Dare, AutomaticRouteFollowsTheMeasuredCrossovers) {
     if (k.singular_r) d.R(0, 0) = 0.0;  // R + B'XB stays positive definite
     const RiccatiResult r = SolveDare(d.A, d.B, d.Q, d.R);
     SCOPED_TRACE("n = " + std::to_string(k.n) + (k.singular_r ? ", R singular" : ""));
-    ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_FALSE(r.fallback_used) << r.method;
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_FALSE(r.fell_back()) << r.method;
     EXPECT_EQ(r.method_used, k.expected) << r.method;
-    EXPECT_LT(r.normalized_residual, 1e-14);
+    EXPECT_LT(r.residual, 1e-14);
   }
 }
 
@@ -174,16 +174,16 @@ TEST(Dare, DoublingAgreesWithThePencilQzWithACrossTerm) {
   for (int j = 0; j < m; ++j) S(j, j) = 0.3;  // Q - S R^-1 S' = diag(0.91, ...) stays definite
   const RiccatiResult dbl = SolveDare(d.A, d.B, d.Q, d.R, S, With(RiccatiMethod::kDoubling));
   const RiccatiResult qz = SolveDare(d.A, d.B, d.Q, d.R, S, With(RiccatiMethod::kExtendedPencil));
-  ASSERT_TRUE(dbl.solved()) << dbl.message;
-  ASSERT_TRUE(qz.solved()) << qz.message;
+  ASSERT_TRUE(dbl.ok()) << dbl.message;
+  ASSERT_TRUE(qz.ok()) << qz.message;
   EXPECT_GT(dbl.doubling_steps, 0);
   EXPECT_LE(dbl.doubling_steps, 30);
   EXPECT_EQ(qz.doubling_steps, 0);
   EXPECT_EQ(dbl.subspace_rcond, 1.0);  // the basis [I; X]
-  EXPECT_LT(dbl.normalized_residual, 1e-14);
+  EXPECT_LT(dbl.residual, 1e-14);
   // Both within their first-order forward errors (condition x residual) of the true X.
-  const double allowed = 10.0 * (dbl.condition_estimate * dbl.normalized_residual +
-                                 qz.condition_estimate * qz.normalized_residual) + 1e-15;
+  const double allowed = 10.0 * (dbl.condition_estimate * dbl.residual +
+                                 qz.condition_estimate * qz.residual) + 1e-15;
   EXPECT_TRUE(MatrixNear(*dbl.solution, *qz.solution, 0.0, allowed));
   EXPECT_NEAR(dbl.stability_margin, qz.stability_margin, 1e-12);
 }
@@ -196,8 +196,8 @@ TEST(Dare, DoublingThatCannotConvergeFallsBackAndTheModeIsDiagnosed) {
   const RiccatiResult r = SolveDare(d.A, d.B, d.Q, d.R);
   EXPECT_EQ(r.status, RiccatiStatus::kNotStabilisable) << r.message;
   EXPECT_FALSE(r.solution.has_value());
-  EXPECT_TRUE(r.fallback_used);
-  EXPECT_EQ(r.fallback_from, RiccatiMethod::kDoubling);
+  EXPECT_TRUE(r.fell_back());
+  EXPECT_EQ(r.routes.front().method, std::string(ToString(RiccatiMethod::kDoubling)));
   EXPECT_NE(r.method.find("did not converge in 30 steps"), std::string::npos) << r.method;
   // Chosen explicitly, the doubling refuses by itself, without a diagnosis of its own (a
   // slow doubling is no proof of a mode on the boundary: CAREX 2.8 has a solution).
@@ -235,7 +235,7 @@ TEST(Dare, SingularRIsAcceptedWhenRPlusBXBIsNot) {
   const MatrixXd B = (MatrixXd(2, 1) << 1.0, 0.0).finished();
   const MatrixXd Q = (MatrixXd(2, 2) << 0.0, 0.0, 0.0, 1.0).finished();
   const RiccatiResult r = SolveDare(A, B, Q, M1(0.0));
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, MatrixXd::Identity(2, 2), 1e-15, 0.0));
 }
 
@@ -249,10 +249,10 @@ TEST(Dare, DescriptorEqualsTheEquivalentStandardProblem) {
   const RiccatiResult descriptor = SolveDare(p.A, p.B, p.Q, p.R, p.S, E);
   const RiccatiResult standard =
       SolveDare(p.A * Ei, p.B, Ei.transpose() * p.Q * Ei, p.R, Ei.transpose() * p.S);
-  ASSERT_TRUE(descriptor.solved()) << descriptor.message;
-  ASSERT_TRUE(standard.solved()) << standard.message;
+  ASSERT_TRUE(descriptor.ok()) << descriptor.message;
+  ASSERT_TRUE(standard.ok()) << standard.message;
   EXPECT_TRUE(MatrixNear(*descriptor.solution, *standard.solution, 0.0, 1e-13));
-  EXPECT_LT(descriptor.normalized_residual, 1e-15);
+  EXPECT_LT(descriptor.residual, 1e-15);
 }
 
 TEST(Dare, UncontrollableUnstableModeIsReportedAsNotStabilisable) {
@@ -289,7 +289,7 @@ TEST(Dare, SymplecticEigenvaluesOnTheUnitCircleAreReported) {
 TEST(Dare, SingularRPlusBXBAtTheSolutionIsNotAnAnswer) {
   // Q = 0, R = 0: X = 0 solves the equation but R + B'XB = 0 cannot be inverted.
   const RiccatiResult r = SolveDare(M1(0.5), M1(1.0), M1(0.0), M1(0.0));
-  EXPECT_FALSE(r.solved()) << r.message;
+  EXPECT_FALSE(r.ok()) << r.message;
   EXPECT_FALSE(r.solution.has_value());
 }
 

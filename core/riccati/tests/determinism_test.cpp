@@ -29,13 +29,13 @@ TEST(RiccatiDeterminism, RepeatedSolvesAreBitIdentical) {
   const MatrixXd A = Chain(n), B = MatrixXd::Ones(n, 2), Q = MatrixXd::Identity(n, n);
   const MatrixXd R = MatrixXd::Identity(2, 2);
   const RiccatiResult c1 = SolveCare(A, B, Q, R), c2 = SolveCare(A, B, Q, R);
-  ASSERT_TRUE(c1.solved() && c2.solved());
+  ASSERT_TRUE(c1.ok() && c2.ok());
   EXPECT_TRUE(BitIdentical(*c1.solution, *c2.solution));
-  EXPECT_EQ(c1.normalized_residual, c2.normalized_residual);
+  EXPECT_EQ(c1.residual, c2.residual);
   EXPECT_EQ(c1.condition_estimate, c2.condition_estimate);
   const MatrixXd Ad = 0.3 * A;
   const RiccatiResult d1 = SolveDare(Ad, B, Q, R), d2 = SolveDare(Ad, B, Q, R);
-  ASSERT_TRUE(d1.solved() && d2.solved());
+  ASSERT_TRUE(d1.ok() && d2.ok());
   EXPECT_TRUE(BitIdentical(*d1.solution, *d2.solution));
   const LyapunovResult l1 = SolveLyapunov(A - 5.0 * Q, Q), l2 = SolveLyapunov(A - 5.0 * Q, Q);
   EXPECT_TRUE(BitIdentical(*l1.solution, *l2.solution));

@@ -22,7 +22,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 MatrixXd M1(double v) { return MatrixXd::Constant(1, 1, v); }
 
 void ExpectFiniteEvidence(const RiccatiResult& r) {
-  EXPECT_TRUE(std::isfinite(r.normalized_residual)) << r.normalized_residual;
+  EXPECT_TRUE(std::isfinite(r.residual)) << r.residual;
   EXPECT_TRUE(std::isfinite(r.residual_floor_estimate)) << r.residual_floor_estimate;
   EXPECT_TRUE(std::isfinite(r.condition_estimate)) << r.condition_estimate;
   EXPECT_EQ(r.message.find("inf"), std::string::npos) << r.message;
@@ -32,10 +32,10 @@ void ExpectFiniteEvidence(const RiccatiResult& r) {
 // The solution within its first-order forward error of the closed form (condition x
 // residual, with a safety factor of 10 and a floor of a few rounding errors).
 void ExpectClosedForm(const RiccatiResult& r, const testing::ScalarClosedForm& exact) {
-  ASSERT_TRUE(r.solved()) << ToString(r.status) << ": " << r.message;
+  ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message;
   const double x = static_cast<double>(exact.x), pole = static_cast<double>(exact.pole);
   const double bound =
-      10.0 * r.condition_estimate * std::max(r.normalized_residual, kEps) + 4.0 * kEps;
+      10.0 * r.condition_estimate * std::max(r.residual, kEps) + 4.0 * kEps;
   EXPECT_LE(std::abs((*r.solution)(0, 0) - x), bound * std::abs(x))
       << "X = " << (*r.solution)(0, 0) << ", closed form " << x;
   EXPECT_NEAR(r.closed_loop_eigenvalues(0).real(), pole, 1e-13 * std::abs(pole));
@@ -66,7 +66,7 @@ TEST(ExtremeScale, DareWithAHugeUnstableModeIsSolvedToTheClosedForm) {
 TEST(ExtremeScale, DareWithATinyControlWeightIsSolvedToTheClosedForm) {
   // Deadbeat in the limit: the closed-loop pole a r / (r + b^2 x) = 2e-300.
   const RiccatiResult r = SolveDare(M1(2.0), M1(1.0), M1(1.0), M1(1e-300));
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const testing::ScalarClosedForm exact = testing::ScalarDare(2.0L, 1.0L, 1.0L, 1e-300L);
   EXPECT_NEAR((*r.solution)(0, 0), static_cast<double>(exact.x), 1e-14);
   // The pole is a - b K with b K = a (1 - 1e-300): its computed value is rounding of a.
@@ -97,10 +97,10 @@ TEST(ExtremeScale, WeaklyControllableModeIsNotCalledUncontrollable) {
   EXPECT_NE(r.status, RiccatiStatus::kNotStabilisable) << r.message;
   EXPECT_NE(r.status, RiccatiStatus::kNoStabilisingSolution) << r.message;
   EXPECT_NE(r.status, RiccatiStatus::kEigenvaluesOnBoundary) << r.message;
-  if (r.solved()) {
+  if (r.ok()) {
     const testing::ScalarClosedForm x1 = testing::ScalarCare(1.0L, 1e-8L, 1.0L, 1.0L);
     EXPECT_NEAR((*r.solution)(0, 0), static_cast<double>(x1.x),
-                10.0 * r.condition_estimate * r.normalized_residual * static_cast<double>(x1.x) +
+                10.0 * r.condition_estimate * r.residual * static_cast<double>(x1.x) +
                     1e-15 * static_cast<double>(x1.x));
   }
 }

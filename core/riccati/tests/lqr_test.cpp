@@ -26,7 +26,7 @@ TEST(Lqr, DoubleIntegratorMatchesTheClosedForm) {
     Q(0, 0) = q1;
     Q(1, 1) = q2;
     const LqrResult lqr = Lqr(A, B, Q, MatrixXd::Constant(1, 1, r));
-    ASSERT_TRUE(lqr.solved()) << lqr.riccati.message;
+    ASSERT_TRUE(lqr.ok()) << lqr.riccati.message;
     const double k1 = std::sqrt(q1 / r), k2 = std::sqrt(q2 / r + 2.0 * k1);
     EXPECT_TRUE(MatrixNear(*lqr.gain, (MatrixXd(1, 2) << k1, k2).finished(), 0.0, 1e-14));
     const MatrixXd P = (MatrixXd(2, 2) << r * k1 * k2, r * k1, r * k1, r * k2).finished();
@@ -42,7 +42,7 @@ TEST(Lqr, ClosedLoopPolesAreTheEigenvaluesOfAMinusBK) {
   const MatrixXd A = (MatrixXd(3, 3) << 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, -2.0, 0.5).finished();
   const MatrixXd B = (MatrixXd(3, 1) << 0.0, 0.0, 1.0).finished();
   const LqrResult lqr = Lqr(A, B, MatrixXd::Identity(3, 3), MatrixXd::Identity(1, 1));
-  ASSERT_TRUE(lqr.solved());
+  ASSERT_TRUE(lqr.ok());
   Eigen::VectorXcd expected = Eigen::EigenSolver<MatrixXd>(A - B * *lqr.gain).eigenvalues();
   Eigen::VectorXcd got = lqr.closed_loop_poles;
   auto by_real = [](Eigen::VectorXcd v) {
@@ -59,7 +59,7 @@ TEST(DLqr, ScalarMatchesTheClosedForm) {
   const double a = 1.2, b = 0.5, q = 2.0, r = 0.3;
   const LqrResult lqr = DLqr(MatrixXd::Constant(1, 1, a), MatrixXd::Constant(1, 1, b),
                              MatrixXd::Constant(1, 1, q), MatrixXd::Constant(1, 1, r));
-  ASSERT_TRUE(lqr.solved()) << lqr.riccati.message;
+  ASSERT_TRUE(lqr.ok()) << lqr.riccati.message;
   const double t = r * (a * a - 1.0) + q * b * b;
   const double x = (t + std::sqrt(t * t + 4.0 * b * b * q * r)) / (2.0 * b * b);
   EXPECT_NEAR((*lqr.gain)(0, 0), a * b * x / (r + b * b * x), 1e-15);
@@ -70,7 +70,7 @@ TEST(Lqr, FailureLeavesTheGainEmptyAndKeepsTheEvidence) {
   const MatrixXd A = (MatrixXd(2, 2) << 1.0, 0.0, 0.0, -1.0).finished();
   const MatrixXd B = (MatrixXd(2, 1) << 0.0, 1.0).finished();
   const LqrResult lqr = Lqr(A, B, MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1));
-  EXPECT_FALSE(lqr.solved());
+  EXPECT_FALSE(lqr.ok());
   EXPECT_FALSE(lqr.gain.has_value());
   EXPECT_FALSE(lqr.solution.has_value());
   EXPECT_EQ(lqr.closed_loop_poles.size(), 0);

@@ -31,7 +31,7 @@ TEST(Lyapunov, ScalarEquationMatchesTheClosedForm) {
   // a x + x a + q = 0  =>  x = -q / (2 a).
   for (double a : {-0.5, -3.0, -1e3}) {
     const LyapunovResult r = SolveLyapunov(MatrixXd::Constant(1, 1, a), MatrixXd::Constant(1, 1, 2.0));
-    ASSERT_TRUE(r.solved()) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_NEAR((*r.solution)(0, 0), -2.0 / (2.0 * a), 1e-15 * std::abs(1.0 / a));
   }
 }
@@ -44,7 +44,7 @@ TEST(Lyapunov, DiagonalMatrixGivesMinusQijOverTheSumOfEigenvalues) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) expected(i, j) = -Q(i, j) / (lambda(i) + lambda(j));
   const LyapunovResult r = SolveLyapunov(A, Q);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, expected, 0.0, 1e-15));
 }
 
@@ -52,10 +52,10 @@ TEST(Lyapunov, ComplexEigenvaluesAgreeWithTheKroneckerSolution) {
   const MatrixXd A = StableWithComplexPair();
   const MatrixXd Q = SymmetricPositive(4);
   const LyapunovResult r = SolveLyapunov(A, Q);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, testing::KroneckerLyapunov(A, Q, MatrixXd::Identity(4, 4)),
                          0.0, 1e-13));
-  EXPECT_LT(r.normalized_residual, 1e-15);
+  EXPECT_LT(r.residual, 1e-15);
   EXPECT_TRUE(MatrixNear(*r.solution, r.solution->transpose(), 0.0, 0.0));
 }
 
@@ -65,9 +65,9 @@ TEST(Lyapunov, GeneralizedEquationAgreesWithTheKroneckerSolution) {
                       0.0, 0.0, 0.4, 0.0, 0.8).finished();
   const MatrixXd Q = SymmetricPositive(4);
   const LyapunovResult r = SolveLyapunov(A, Q, E);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, testing::KroneckerLyapunov(A, Q, E), 0.0, 1e-13));
-  EXPECT_LT(r.normalized_residual, 1e-15);
+  EXPECT_LT(r.residual, 1e-15);
 }
 
 TEST(Lyapunov, LargerRandomEquationHasAResidualAtRoundingLevel) {
@@ -77,8 +77,8 @@ TEST(Lyapunov, LargerRandomEquationHasAResidualAtRoundingLevel) {
     for (int j = 0; j < n; ++j) A(i, j) = std::sin(1.0 + i * 7 + j * 3);  // deterministic
   A -= (A.cwiseAbs().rowwise().sum().maxCoeff() + 1.0) * MatrixXd::Identity(n, n);  // stable
   const LyapunovResult r = SolveLyapunov(A, SymmetricPositive(n));
-  ASSERT_TRUE(r.solved()) << r.message;
-  EXPECT_LT(r.normalized_residual, 1e-14);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_LT(r.residual, 1e-14);
 }
 
 TEST(Lyapunov, OperatorWithEigenvaluesSummingToZeroIsReportedSingular) {
@@ -113,7 +113,7 @@ TEST(Stein, ScalarEquationMatchesTheClosedForm) {
   // a x a - x + q = 0  =>  x = q / (1 - a^2).
   for (double a : {0.0, 0.5, -0.9, 0.999}) {
     const LyapunovResult r = SolveStein(MatrixXd::Constant(1, 1, a), MatrixXd::Constant(1, 1, 3.0));
-    ASSERT_TRUE(r.solved()) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_NEAR((*r.solution)(0, 0), 3.0 / (1.0 - a * a), 1e-15 * 3.0 / (1.0 - a * a) * 10);
   }
 }
@@ -125,7 +125,7 @@ TEST(Stein, DiagonalMatrixGivesQijOverOneMinusTheProductOfEigenvalues) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) expected(i, j) = Q(i, j) / (1.0 - lambda(i) * lambda(j));
   const LyapunovResult r = SolveStein(MatrixXd(lambda.asDiagonal()), Q);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, expected, 0.0, 1e-15));
 }
 
@@ -134,10 +134,10 @@ TEST(Stein, ComplexEigenvaluesAgreeWithTheKroneckerSolution) {
   ASSERT_LT(testing::SpectralRadius(A), 1.0);
   const MatrixXd Q = SymmetricPositive(4);
   const LyapunovResult r = SolveStein(A, Q);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, testing::KroneckerStein(A, Q, MatrixXd::Identity(4, 4)),
                          0.0, 1e-13));
-  EXPECT_LT(r.normalized_residual, 1e-15);
+  EXPECT_LT(r.residual, 1e-15);
 }
 
 TEST(Stein, GeneralizedEquationAgreesWithTheKroneckerSolution) {
@@ -146,9 +146,9 @@ TEST(Stein, GeneralizedEquationAgreesWithTheKroneckerSolution) {
                       0.0, 0.0, 0.4, 0.0, 0.8).finished();
   const MatrixXd Q = SymmetricPositive(4);
   const LyapunovResult r = SolveStein(A, Q, E);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(MatrixNear(*r.solution, testing::KroneckerStein(A, Q, E), 0.0, 1e-13));
-  EXPECT_LT(r.normalized_residual, 1e-15);
+  EXPECT_LT(r.residual, 1e-15);
 }
 
 TEST(Stein, OperatorWithEigenvaluesOfProductOneIsReportedSingular) {

@@ -54,8 +54,8 @@ TEST(CareProperty, RandomProblemsGiveSymmetricStabilisingSolutionsOnEveryRoute) 
       RiccatiOptions o;
       o.method = method;
       const RiccatiResult r = SolveCare(p.A, p.B, p.Q, p.R, o);
-      ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
-      EXPECT_LT(r.normalized_residual, 1e-14) << "seed " << seed;
+      ASSERT_TRUE(r.ok()) << "seed " << seed << ": " << r.message;
+      EXPECT_LT(r.residual, 1e-14) << "seed " << seed;
       EXPECT_TRUE(MatrixNear(*r.solution, r.solution->transpose(), 0.0, 0.0));
       EXPECT_LT(testing::MaxRealPart(p.A - p.B * *r.gain), 0.0);
       // Two routes differ by at most their forward errors, condition * residual each.
@@ -77,8 +77,8 @@ TEST(DareProperty, RandomProblemsGiveSymmetricStabilisingSolutionsOnEveryRoute) 
       RiccatiOptions o;
       o.method = method;
       const RiccatiResult r = SolveDare(p.A, p.B, p.Q, p.R, o);
-      ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
-      EXPECT_LT(r.normalized_residual, 1e-14) << "seed " << seed;
+      ASSERT_TRUE(r.ok()) << "seed " << seed << ": " << r.message;
+      EXPECT_LT(r.residual, 1e-14) << "seed " << seed;
       EXPECT_LT(testing::SpectralRadius(p.A - p.B * *r.gain), 1.0);
       if (reference.size() == 0) reference = *r.solution;
       else
@@ -100,10 +100,10 @@ struct ScalarCase {
 void ExpectScalarClosedForm(const RiccatiResult& res, const testing::ScalarClosedForm& exact,
                             double open_loop_scale) {
   constexpr double kEps = std::numeric_limits<double>::epsilon();
-  ASSERT_TRUE(res.solved()) << ToString(res.status) << ": " << res.message;
+  ASSERT_TRUE(res.ok()) << ToString(res.status) << ": " << res.message;
   const double x = static_cast<double>(exact.x), pole = static_cast<double>(exact.pole);
   const double bound =
-      10.0 * res.condition_estimate * std::max(res.normalized_residual, kEps) + 4.0 * kEps;
+      10.0 * res.condition_estimate * std::max(res.residual, kEps) + 4.0 * kEps;
   EXPECT_LE(std::abs((*res.solution)(0, 0) - x), bound * std::abs(x))
       << "X = " << (*res.solution)(0, 0) << ", closed form " << x;
   // The pole a - bK cancels when bK is close to a: absolute rounding of the open loop's scale.
@@ -158,7 +158,7 @@ TEST(DareProperty, ExtremeScalesOfEachCoefficientGiveTheClosedFormOnEveryRoute) 
       o.method = method;
       const RiccatiResult r =
           SolveDare(Scalar(k.a), Scalar(k.b), Scalar(k.q), Scalar(k.r), MatrixXd(), E, o);
-      if (method == RiccatiMethod::kCayleySchur && !r.solved()) {
+      if (method == RiccatiMethod::kCayleySchur && !r.ok()) {
         // An explicit Cayley transform may be too ill conditioned at these scales (kAuto
         // never uses it on a scalar equation): it must then refuse without a certified label.
         EXPECT_TRUE(r.status == RiccatiStatus::kNumericalFailure ||
@@ -180,7 +180,7 @@ TEST(CareProperty, StateTransformationTransformsTheSolutionByCongruence) {
   const MatrixXd Ti = T.inverse();
   const RiccatiResult x = SolveCare(p.A, p.B, p.Q, p.R);
   const RiccatiResult z = SolveCare(Ti * p.A * T, Ti * p.B, T.transpose() * p.Q * T, p.R);
-  ASSERT_TRUE(x.solved() && z.solved());
+  ASSERT_TRUE(x.ok() && z.ok());
   EXPECT_TRUE(MatrixNear(*z.solution, T.transpose() * *x.solution * T, 0.0, 1e-12));
 }
 
@@ -191,7 +191,7 @@ TEST(DareProperty, StateTransformationTransformsTheSolutionByCongruence) {
   const MatrixXd Ti = T.inverse();
   const RiccatiResult x = SolveDare(p.A, p.B, p.Q, p.R);
   const RiccatiResult z = SolveDare(Ti * p.A * T, Ti * p.B, T.transpose() * p.Q * T, p.R);
-  ASSERT_TRUE(x.solved() && z.solved());
+  ASSERT_TRUE(x.ok() && z.ok());
   EXPECT_TRUE(MatrixNear(*z.solution, T.transpose() * *x.solution * T, 0.0, 1e-12));
 }
 
@@ -200,10 +200,10 @@ TEST(RiccatiProperty, ConditionEstimateBoundsTheEffectOfAPerturbation) {
   // relative 1e-8 and check the change of X is within the estimate (times a safety of 10).
   const Problem p = Random(8, 2, 21, false);
   const RiccatiResult x = SolveCare(p.A, p.B, p.Q, p.R);
-  ASSERT_TRUE(x.solved());
+  ASSERT_TRUE(x.ok());
   const double delta = 1e-8;
   const RiccatiResult y = SolveCare(p.A, p.B, p.Q * (1.0 + delta), p.R);
-  ASSERT_TRUE(y.solved());
+  ASSERT_TRUE(y.ok());
   const double change = (*y.solution - *x.solution).norm() / x.solution->norm();
   EXPECT_LE(change, 10.0 * x.condition_estimate * delta);
   EXPECT_GT(x.condition_estimate, 0.0);

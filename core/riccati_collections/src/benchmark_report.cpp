@@ -32,9 +32,9 @@ std::string Route(const RiccatiResult& r) {
   std::string route = name(r.method_used);
   if (r.method_used == RiccatiMethod::kDoubling)
     route += " (" + std::to_string(r.doubling_steps) + " steps)";
-  if (r.fallback_used) route += std::string(" (after ") + name(r.fallback_from) + ")";
-  if (r.status == RiccatiStatus::kSolved || r.refinement_iterations > 0) {
-    route += "; " + std::to_string(r.refinement_iterations - r.newton_steps) + " chord";
+  if (r.fell_back()) route += " (after " + r.routes.front().method + ")";
+  if (r.status == RiccatiStatus::kSolved || r.iterations > 0) {
+    route += "; " + std::to_string(r.iterations - r.newton_steps) + " chord";
     if (r.newton_steps > 0) route += " + " + std::to_string(r.newton_steps) + " Newton";
   }
   if (r.residual_precision == ResidualPrecision::kExtended) route += "; long-double residuals";
@@ -49,8 +49,8 @@ std::string Row(const BenchmarkRun& run, bool include_timings) {
     os << " (expected: " << ToString(run.expected) << ")";
   if (!run.outcome_as_expected) os << " **UNEXPECTED**";
   os << " | ";
-  if (std::isfinite(r.normalized_residual)) {
-    os << Sci(r.normalized_residual);
+  if (std::isfinite(r.residual)) {
+    os << Sci(r.residual);
     if (r.residual_precision == ResidualPrecision::kExtended)
       os << " (double: " << Sci(r.normalized_residual_double) << ")";
   } else {
@@ -94,10 +94,10 @@ std::string Section(const char* title, const std::vector<BenchmarkExample>& exam
     const BenchmarkRun run = RunBenchmarkExample(e);
     os << Row(run, include_timings);
     if (!run.outcome_as_expected) ++w.unexpected;
-    if (run.result.solved()) {
+    if (run.result.ok()) {
       ++w.solved;
-      if (run.result.normalized_residual > w.residual) {
-        w.residual = run.result.normalized_residual;
+      if (run.result.residual > w.residual) {
+        w.residual = run.result.residual;
         w.residual_at = run.label;
       }
       if (run.relative_error && *run.relative_error > w.error) {
@@ -133,7 +133,7 @@ BenchmarkRun RunBenchmarkExample(const BenchmarkExample& example, const RiccatiO
     run.relative_error =
         (*run.result.solution - *example.exact_solution).norm() / example.exact_solution->norm();
   const bool should_solve = example.expected == ExpectedOutcome::kStabilisingSolution;
-  run.outcome_as_expected = run.result.solved() == should_solve;
+  run.outcome_as_expected = run.result.ok() == should_solve;
   if (!should_solve && example.expected_status && run.result.status != *example.expected_status)
     run.outcome_as_expected = false;
   return run;

@@ -63,19 +63,19 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
   const ClosedLoopStability cl = CheckClosedLoopStability(loop);
   if (!cl.well_posed) {
     out.status = AnalysisStatus::kIllPosed;
-    out.note = "1 + D = 0: the closed loop is not well posed";
+    out.message = "1 + D = 0: the closed loop is not well posed";
     return out;
   }
   if (!cl.ok) {
     out.status = AnalysisStatus::kNumericalFailure;
-    out.note = "the closed-loop eigenvalues could not be computed";
+    out.message = "the closed-loop eigenvalues could not be computed";
     return out;
   }
   out.closed_loop_stable = cl.stable;
   out.closed_loop_stability = cl.verdict();
   if (cl.verdict() == StabilityVerdict::kNotCertified) {
     out.status = AnalysisStatus::kNotCertified;
-    out.note = "the nominal closed loop's " + cl.certificate.Describe() +
+    out.message = "the nominal closed loop's " + cl.certificate.Describe() +
                ": the disk margin is zero if it is unstable, and is not computed";
     return out;
   }
@@ -85,7 +85,7 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
     out.alpha = 0.0;
     out.gain_min = out.gain_max = 1.0;
     out.phase_margin_deg = 0.0;
-    out.note = "the nominal closed loop is " + cl.certificate.Describe() +
+    out.message = "the nominal closed loop is " + cl.certificate.Describe() +
                ": the disk margin is zero";
     return out;
   }
@@ -95,9 +95,11 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
   hinf.max_iterations = options.max_iterations;
   hinf.method = options.method;
   out.norm = ExactPeak(q, hinf);
+  static_cast<Evidence&>(out) = out.norm;  // the evidence behind alpha
+  out.message.clear();
   out.status = out.norm.status;
   if (out.norm.status != AnalysisStatus::kConverged) {
-    out.note = "the peak of S + (skew - 1)/2 was not bracketed: " + out.norm.note;
+    out.message = "the peak of S + (skew - 1)/2 was not bracketed: " + out.norm.message;
     return out;
   }
   out.peak = out.norm.norm;
@@ -107,7 +109,7 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
                                              : q.realization().Evaluate(out.frequency_rad_s)(0, 0);
   if (out.peak == 0.0) {
     out.alpha = kInf;
-    out.note = "S + (skew - 1)/2 is identically zero: no disk destabilises the loop";
+    out.message = "S + (skew - 1)/2 is identically zero: no disk destabilises the loop";
   } else {
     out.alpha = 1.0 / out.peak;
     out.delta0 = 1.0 / s_shifted;
@@ -121,9 +123,9 @@ DiskMarginResult DiskMargin(const StateSpace& loop, double skew, const DiskMargi
       out.f0 = (1.0 + a * out.delta0) / den;
   }
   if (std::isinf(out.frequency_rad_s))
-    out.note = "the peak is approached as w -> inf";
+    out.message = "the peak is approached as w -> inf";
   if (std::isinf(out.f0.real()))
-    out.note += std::string(out.note.empty() ? "" : "; ") +
+    out.message += std::string(out.message.empty() ? "" : "; ") +
                 "the destabilising loop gain f0 is infinite (the disk's boundary passes through "
                 "infinity)";
   const DiskGainRange range = DiskGainRangeFromAlpha(out.alpha, skew);
@@ -147,7 +149,7 @@ std::vector<DiskMarginResult> LoopAtATimeDiskMargins(const StateSpace& loop, dou
       DiskMarginResult ill;
       ill.skew = skew;
       ill.status = AnalysisStatus::kIllPosed;
-      ill.note = "with the other loops closed, I + D of those loops is singular: not well posed";
+      ill.message = "with the other loops closed, I + D of those loops is singular: not well posed";
       out.push_back(ill);
       continue;
     }

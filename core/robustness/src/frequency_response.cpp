@@ -25,6 +25,8 @@ FrequencyResponseResult FrequencyResponse(const StateSpace& system,
   out.frequency_rad_s = frequency_rad_s;
   out.num_states = system.num_states();
   out.sample_time_s = system.sample_time_s;
+  out.method = "hessenberg";  // Laub (1981): one reduction, O(n^2) per frequency
+  out.evaluations = static_cast<long>(frequency_rad_s.size());
   out.response.reserve(frequency_rad_s.size());
   for (std::size_t k = 0; k < frequency_rad_s.size(); ++k) {
     out.response.push_back(evaluator.Evaluate(frequency_rad_s[k]));
@@ -56,6 +58,7 @@ FrequencyResponseResult FrequencyResponse(const StateSpace& system,
       out.channels.push_back(std::move(ch));
     }
   }
+  out.status = AnalysisStatus::kConverged;
   return out;
 }
 

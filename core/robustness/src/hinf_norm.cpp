@@ -42,7 +42,8 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
   options.Validate();
   const FrequencyEvaluator& r = quantity.realization();
   HinfNormResult out;
-  out.relative_tolerance = options.relative_tolerance;
+  out.tolerance = options.relative_tolerance;
+  out.residual_measure = "relative width of the bracket, (upper - lower) / upper";
   out.method = "level_set";
   out.band_high_rad_s = r.nyquist_rad_s();
 
@@ -52,7 +53,7 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
   const Eigen::VectorXcd& poles = stability.poles;
   if (!stability.ok) {
     out.status = AnalysisStatus::kNumericalFailure;
-    out.note = "the eigenvalues of the realisation could not be computed";
+    out.message = "the eigenvalues of the realisation could not be computed";
     return out;
   }
   switch (stability.verdict) {
@@ -63,11 +64,11 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
       out.status = AnalysisStatus::kUnstable;
       out.norm = kInf;
       out.lower_bound = kInf;
-      out.note = stability.Describe() + ": the H-infinity norm is infinite";
+      out.message = stability.Describe() + ": the H-infinity norm is infinite";
       return out;
     case StabilityVerdict::kNotCertified:
       out.status = AnalysisStatus::kNotCertified;
-      out.note = stability.Describe() + ": whether the H-infinity norm is finite is not known";
+      out.message = stability.Describe() + ": whether the H-infinity norm is finite is not known";
       return out;
   }
 
@@ -97,7 +98,7 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
   }
   if (!std::isfinite(best)) {
     out.status = AnalysisStatus::kNumericalFailure;
-    out.note = "the gain is not finite on the axis although the realisation is stable";
+    out.message = "the gain is not finite on the axis although the realisation is stable";
     return out;
   }
   if (best == 0.0) {
@@ -108,9 +109,10 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
       out.norm = 0.0;
       out.lower_bound = 0.0;
       out.upper_bound = 0.0;
+      out.residual = 0.0;
       out.frequency_rad_s = 0.0;
       out.is_exact = true;
-      out.note = "the gain is zero at every frequency tried; the system has no transmission";
+      out.message = "the gain is zero at every frequency tried; the system has no transmission";
       return out;
     }
   }
@@ -157,7 +159,7 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
       out.lower_bound = best;
       char level[32];
       std::snprintf(level, sizeof level, "%.17g", gamma);
-      out.note = std::string("the level-set eigenvalue problem failed at gamma = ") + level;
+      out.message = std::string("the level-set eigenvalue problem failed at gamma = ") + level;
       return out;
     }
     // Between consecutive crossings the gain stays on one side of gamma; the ends of the axis
@@ -179,8 +181,9 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
       out.frequency_rad_s = best_w;
       out.lower_bound = best;
       out.upper_bound = gamma;
+      out.residual = (gamma - best) / gamma;
       out.is_exact = true;
-      if (std::isinf(best_w)) out.note = "the peak is the feedthrough D, approached as w -> inf";
+      if (std::isinf(best_w)) out.message = "the peak is the feedthrough D, approached as w -> inf";
       return out;
     }
     best = mid_best;
@@ -190,7 +193,7 @@ HinfNormResult ExactPeak(const PeakQuantity& quantity, const HinfNormOptions& op
   }
   out.status = AnalysisStatus::kMaxIterations;
   out.lower_bound = best;
-  out.note = "no bracket within the tolerance after " + std::to_string(options.max_iterations) +
+  out.message = "no bracket within the tolerance after " + std::to_string(options.max_iterations) +
              " level-set steps; only the lower bound is valid";
   return out;
 }

@@ -80,11 +80,13 @@ MarginReport StabilityMargins(const StateSpace& loop, const MarginOptions& optio
   if (!cl.well_posed) {
     out.status = AnalysisStatus::kIllPosed;
     out.notes.push_back("1 + D = 0: the closed loop is not well posed");
+    out.message = out.notes.back();
     return out;
   }
   if (!cl.ok) {
     out.status = AnalysisStatus::kNumericalFailure;
     out.notes.push_back("the closed-loop eigenvalues could not be computed");
+    out.message = out.notes.back();
     return out;
   }
   out.closed_loop_stable = cl.stable;
@@ -103,6 +105,7 @@ MarginReport StabilityMargins(const StateSpace& loop, const MarginOptions& optio
   if (phase.status != AnalysisStatus::kConverged || gain.status != AnalysisStatus::kConverged) {
     out.status = AnalysisStatus::kNumericalFailure;
     out.notes.push_back("a crossover eigenvalue problem failed");
+    out.message = out.notes.back();
     return out;
   }
 

@@ -16,7 +16,7 @@ Peak GridPeak(const PeakQuantity& quantity, const FrequencyGrid& grid,
   for (double w : grid.frequency_rad_s) {
     const double v = quantity.Evaluate(w);
     if (values) values->push_back(v);
-    ++peak.points;
+    ++peak.evaluations;
     if (v > peak.value) {
       peak.value = v;
       peak.frequency_rad_s = w;
@@ -33,9 +33,9 @@ Peak PeakFromExact(const HinfNormResult& exact) {
   Peak peak;
   peak.status = exact.status;
   peak.method = exact.method;
-  peak.points = exact.evaluations;
+  peak.evaluations = exact.evaluations;
   peak.iterations = exact.iterations;
-  peak.relative_tolerance = exact.relative_tolerance;
+  peak.tolerance = exact.tolerance;
   peak.band_low_rad_s = exact.band_low_rad_s;
   peak.band_high_rad_s = exact.band_high_rad_s;
   if (exact.status == AnalysisStatus::kConverged) {

@@ -58,7 +58,7 @@ SensitivityReport SensitivityPeaks(const StateSpace& loop, const SensitivityOpti
   const ClosedLoopStability cl = CheckClosedLoopStability(loop);
   if (!cl.well_posed) {
     out.status = AnalysisStatus::kIllPosed;
-    out.note = "I + D is singular: the closed loop is not well posed";
+    out.message = "I + D is singular: the closed loop is not well posed";
     return out;
   }
   out.closed_loop_stable = cl.stable && cl.ok;
@@ -66,15 +66,15 @@ SensitivityReport SensitivityPeaks(const StateSpace& loop, const SensitivityOpti
   if (!out.closed_loop_stable) {
     if (!cl.ok) {
       out.status = AnalysisStatus::kNumericalFailure;
-      out.note = "the closed-loop eigenvalues could not be computed";
+      out.message = "the closed-loop eigenvalues could not be computed";
     } else if (cl.verdict() == StabilityVerdict::kNotCertified) {
       out.status = AnalysisStatus::kNotCertified;
-      out.note = "closed loop " + cl.certificate.Describe() +
+      out.message = "closed loop " + cl.certificate.Describe() +
                  ": whether S and T have finite H-infinity norms is not known";
     } else {
       out.status = AnalysisStatus::kUnstable;
       out.ms = out.mt = kInf;
-      out.note = "closed loop " + cl.certificate.Describe() +
+      out.message = "closed loop " + cl.certificate.Describe() +
                  ": S and T have no finite H-infinity norm";
     }
     if (siso) out.guaranteed.reason = "the closed loop is not certified stable";
@@ -91,6 +91,13 @@ SensitivityReport SensitivityPeaks(const StateSpace& loop, const SensitivityOpti
   out.status = ok ? AnalysisStatus::kConverged
                   : (out.ms_evidence.status != AnalysisStatus::kConverged ? out.ms_evidence.status
                                                                           : out.mt_evidence.status);
+  out.method = out.ms_evidence.method;
+  out.iterations = out.ms_evidence.iterations + out.mt_evidence.iterations;
+  out.evaluations = out.ms_evidence.evaluations + out.mt_evidence.evaluations;
+  out.tolerance = out.ms_evidence.tolerance;
+  if (!ok)
+    out.message = (out.ms_evidence.ok() ? "M_T: " + out.mt_evidence.message
+                                        : "M_S: " + out.ms_evidence.message);
   out.ms = out.ms_evidence.norm;
   out.ms_frequency_rad_s = out.ms_evidence.frequency_rad_s;
   out.mt = out.mt_evidence.norm;

@@ -34,7 +34,7 @@ double Distance(std::complex<double> p, bool discrete) {
 
 StabilityCertificate Certify(const Eigen::MatrixXd& m, bool discrete) {
   StabilityCertificate out;
-  out.discrete = discrete;
+  out.domain = discrete ? TimeDomain::kDiscrete : TimeDomain::kContinuous;
   const Eigen::Index n = m.rows();
   out.spectral_abscissa = discrete ? 0.0 : -kInf;
   if (n == 0) {
@@ -98,6 +98,7 @@ const char* ToString(StabilityVerdict verdict) {
 
 std::string StabilityCertificate::Describe() const {
   if (!ok) return "stability not certified: the eigenvalues could not be computed";
+  const bool discrete = domain == TimeDomain::kDiscrete;
   const char* region = discrete ? "the unit circle" : "the imaginary axis";
   if (decisive < 0) return "stable: there are no poles";
   const std::string pole = Pole(poles(decisive));
@@ -135,8 +136,8 @@ StabilityCertificate CertifyDiscreteStability(const Eigen::MatrixXd& a_minus_ide
   return Certify(a_minus_identity, true);
 }
 
-StabilityCertificate CertifyStability(const Eigen::MatrixXd& a, bool discrete) {
-  if (!discrete) return Certify(a, false);
+StabilityCertificate CertifyStability(const Eigen::MatrixXd& a, TimeDomain domain) {
+  if (domain == TimeDomain::kContinuous) return Certify(a, false);
   return Certify(a - Eigen::MatrixXd::Identity(a.rows(), a.cols()), true);
 }
 

@@ -24,4 +24,18 @@ const char* ToString(AnalysisStatus status) {
   return "unknown";
 }
 
+Outcome ToOutcome(AnalysisStatus status) {
+  switch (status) {
+    case AnalysisStatus::kNotRun: return Outcome::kNotRun;
+    case AnalysisStatus::kConverged: return Outcome::kOk;
+    case AnalysisStatus::kMaxIterations: return Outcome::kNotConverged;
+    case AnalysisStatus::kUnstable: return Outcome::kUnstable;
+    case AnalysisStatus::kIllPosed: return Outcome::kNotApplicable;
+    case AnalysisStatus::kNumericalFailure: return Outcome::kNumericalFailure;
+    case AnalysisStatus::kNotApplicable: return Outcome::kNotApplicable;
+    case AnalysisStatus::kNotCertified: return Outcome::kNotCertified;
+  }
+  return Outcome::kNotRun;
+}
+
 }  // namespace galata::robustness

@@ -160,14 +160,14 @@ TEST(ExtremeScales, AStableLagAtScaleOneE155IsNotCalledUnstable) {
     EXPECT_LE(RelativeError(m.phase_margins[0].frequency_rad_s, std::sqrt(3.0) * scale), 1e-14);
     EXPECT_NEAR(m.phase_margin_deg, 120.0, 1e-12);
     const HinfNormResult h = HinfNorm(loop);
-    ASSERT_EQ(h.status, AnalysisStatus::kConverged) << h.note;
+    ASSERT_EQ(h.status, AnalysisStatus::kConverged) << h.message;
     EXPECT_LE(RelativeError(h.norm, 2.0), 1e-12);
     const SensitivityReport s = SensitivityPeaks(loop);
-    ASSERT_EQ(s.status, AnalysisStatus::kConverged) << s.note;
+    ASSERT_EQ(s.status, AnalysisStatus::kConverged) << s.message;
     EXPECT_LE(RelativeError(s.mt, 2.0 / 3.0), 1e-12);  // T = 2 scale / (s + 3 scale)
     EXPECT_LE(RelativeError(s.ms, 1.0), 1e-12);        // S = (s + scale)/(s + 3 scale)
     const DiskMarginResult d = DiskMargin(loop);
-    EXPECT_EQ(d.status, AnalysisStatus::kConverged) << d.note;
+    EXPECT_EQ(d.status, AnalysisStatus::kConverged) << d.message;
   }
 }
 
@@ -179,10 +179,10 @@ TEST(ExtremeScales, PolesTwentyFourDecadesApartAreCertifiedStable) {
   g.B = Eigen::Vector2d(1.0, 1.0);
   g.C = Eigen::RowVector2d(1.0, 1.0);
   g.D = Eigen::MatrixXd::Zero(1, 1);
-  const StabilityCertificate c = CertifyStability(g.A, false);
+  const StabilityCertificate c = CertifyStability(g.A, TimeDomain::kContinuous);
   EXPECT_EQ(c.verdict, StabilityVerdict::kStable) << c.Describe();
   const HinfNormResult h = HinfNorm(g);
-  ASSERT_EQ(h.status, AnalysisStatus::kConverged) << h.note;
+  ASSERT_EQ(h.status, AnalysisStatus::kConverged) << h.message;
   EXPECT_LE(RelativeError(h.norm, 1e12 + 1e-12), 1e-12);
   EXPECT_EQ(h.frequency_rad_s, 0.0);
 }
@@ -193,7 +193,7 @@ TEST(ExtremeScales, APoleWithinItsErrorBoundOfTheAxisIsNotCertifiedEitherWay) {
   Eigen::Matrix2d q;
   q << c, -s, s, c;
   const Eigen::MatrixXd a = q * Eigen::Vector2d(-1e-17, -1.0).asDiagonal() * q.transpose();
-  const StabilityCertificate cert = CertifyStability(a, false);
+  const StabilityCertificate cert = CertifyStability(a, TimeDomain::kContinuous);
   EXPECT_EQ(cert.verdict, StabilityVerdict::kNotCertified);
   EXPECT_NE(cert.Describe().find("cannot be certified"), std::string::npos) << cert.Describe();
   StateSpace g;
@@ -205,13 +205,13 @@ TEST(ExtremeScales, APoleWithinItsErrorBoundOfTheAxisIsNotCertifiedEitherWay) {
 }
 
 TEST(ExtremeScales, ClearlyUnstableAndExactlyMarginalPolesKeepTheirLabels) {
-  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 1e-300), false).verdict,
+  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 1e-300), TimeDomain::kContinuous).verdict,
             StabilityVerdict::kUnstable);
-  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 0.0), false).verdict,
+  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 0.0), TimeDomain::kContinuous).verdict,
             StabilityVerdict::kOnBoundary);
-  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 1.0), true).verdict,
+  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 1.0), TimeDomain::kDiscrete).verdict,
             StabilityVerdict::kOnBoundary);  // z = 1, exactly
-  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 1.0 - 1e-15), true).verdict,
+  EXPECT_EQ(CertifyStability(Eigen::MatrixXd::Constant(1, 1, 1.0 - 1e-15), TimeDomain::kDiscrete).verdict,
             StabilityVerdict::kStable);
 }
 
@@ -365,7 +365,7 @@ TEST(IllPosedChannels, ALoopAtATimeChannelThatCannotBeClosedIsAStatus) {
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].status, AnalysisStatus::kIllPosed);
   EXPECT_EQ(r[1].status, AnalysisStatus::kIllPosed);
-  EXPECT_FALSE(r[0].note.empty());
+  EXPECT_FALSE(r[0].message.empty());
 }
 
 TEST(DiskMarginSkew, ASkewBeyondTheStatedLimitIsRefusedWithTheLimit) {
@@ -392,11 +392,11 @@ TEST(DiskMarginSkew, AnInfiniteDestabilisingGainCarriesNoNan) {
   l.C << 1.0, 10.0, -10.0, 1.0;
   l.D = Eigen::MatrixXd::Zero(2, 2);
   for (const DiskMarginResult& d : LoopAtATimeDiskMargins(l, 0.0)) {
-    ASSERT_EQ(d.status, AnalysisStatus::kConverged) << d.note;
+    ASSERT_EQ(d.status, AnalysisStatus::kConverged) << d.message;
     EXPECT_NEAR(d.alpha, 2.0, 1e-12);
     EXPECT_TRUE(std::isinf(d.f0.real()));
     EXPECT_EQ(d.f0.imag(), 0.0);
-    EXPECT_NE(d.note.find("infinite"), std::string::npos) << d.note;
+    EXPECT_NE(d.message.find("infinite"), std::string::npos) << d.message;
   }
 }
 

@@ -52,17 +52,17 @@ TEST(HinfNorm, APeakAtInfinityIsTheFeedthrough) {
   ASSERT_EQ(r.status, AnalysisStatus::kConverged);
   EXPECT_DOUBLE_EQ(r.norm, 1.0);
   EXPECT_TRUE(std::isinf(r.frequency_rad_s));
-  EXPECT_FALSE(r.note.empty());
+  EXPECT_FALSE(r.message.empty());
 }
 
 TEST(HinfNorm, AnUnstableSystemHasNoFiniteNorm) {
   for (const StateSpace& g : {FromTransferFunction({1.0}, {1.0, -1.0}),
                               FromTransferFunction({1.0}, {1.0, 1.0, 0.0})}) {  // an integrator
     const HinfNormResult r = HinfNorm(g);
-    EXPECT_EQ(r.status, AnalysisStatus::kUnstable) << r.note;
+    EXPECT_EQ(r.status, AnalysisStatus::kUnstable) << r.message;
     EXPECT_TRUE(std::isinf(r.norm));
     EXPECT_FALSE(r.is_exact);
-    EXPECT_FALSE(r.note.empty());
+    EXPECT_FALSE(r.message.empty());
   }
 }
 
@@ -70,10 +70,10 @@ TEST(HinfNorm, AnUndampedPairWithinRoundingOfTheAxisIsNotCertifiedEitherWay) {
   // 1/(s^2 + 4): the computed poles are +-2j, but their error bound is not zero, so floating
   // point cannot say on which side of the axis the realisation's poles are.
   const HinfNormResult r = HinfNorm(FromTransferFunction({1.0}, {1.0, 0.0, 4.0}));
-  EXPECT_EQ(r.status, AnalysisStatus::kNotCertified) << r.note;
+  EXPECT_EQ(r.status, AnalysisStatus::kNotCertified) << r.message;
   EXPECT_FALSE(r.is_exact);
-  EXPECT_NE(r.note.find("cannot be certified"), std::string::npos) << r.note;
-  EXPECT_NE(r.note.find("error bound"), std::string::npos) << r.note;
+  EXPECT_NE(r.message.find("cannot be certified"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("error bound"), std::string::npos) << r.message;
 }
 
 TEST(HinfNorm, DiscreteFirstOrderPeaksAtTheEndsOfTheUnitCircle) {

@@ -48,7 +48,7 @@ TEST(CarexValidation, Example22ResidualIsAtTheFloorOfDoublePrecision) {
   // X can reach: our X is no worse than the median of such neighbours.
   const BenchmarkExample e = MakeCarex(2, 2);
   const RiccatiResult r = SolveCare(e.A, e.B, e.Q, e.R);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.residual_precision, ResidualPrecision::kExtended);
   const Eigen::MatrixXd& X = *r.solution;
   std::mt19937 gen(2202);
@@ -66,10 +66,10 @@ TEST(CarexValidation, Example22ResidualIsAtTheFloorOfDoublePrecision) {
             .normalized);
   }
   std::sort(neighbours.begin(), neighbours.end());
-  EXPECT_LE(r.normalized_residual, neighbours[neighbours.size() / 2]);
+  EXPECT_LE(r.residual, neighbours[neighbours.size() / 2]);
   EXPECT_GT(neighbours.front(), 1e-14);  // the floor: no neighbour reaches 1e-14
   // The double-precision evaluation cannot see this residual at all.
-  EXPECT_GT(r.normalized_residual_double, 100.0 * r.normalized_residual);
+  EXPECT_GT(r.normalized_residual_double, 100.0 * r.residual);
 }
 
 TEST(CarexValidation, Example28MarginIsHalfEpsilonSquared) {
@@ -77,7 +77,7 @@ TEST(CarexValidation, Example28MarginIsHalfEpsilonSquared) {
   // the rounding of eigenvalues of modulus 1) rests on it.
   for (double eps : {1e-2, 1e-3, 1e-4, 1e-5}) {
     const BenchmarkRun run = RunBenchmarkExample(MakeCarex(2, 8, {{eps}, 0}));
-    ASSERT_TRUE(run.result.solved()) << eps;
+    ASSERT_TRUE(run.result.ok()) << eps;
     EXPECT_NEAR(run.result.stability_margin / (eps * eps / 2.0), 1.0, 1e-3) << eps;
   }
 }
@@ -91,7 +91,7 @@ TEST(CarexValidation, Example41ConditionGrowsGeometricallyWithTheChainLength) {
   const std::vector<int> sizes = {13, 17, 21, 25, 28};
   for (int n : sizes) {
     const BenchmarkRun run = RunBenchmarkExample(MakeCarex(4, 1, {{}, n}));
-    ASSERT_TRUE(run.result.solved()) << n;
+    ASSERT_TRUE(run.result.ok()) << n;
     kappa.push_back(run.result.condition_estimate);
   }
   for (std::size_t i = 1; i < kappa.size(); ++i)

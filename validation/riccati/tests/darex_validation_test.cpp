@@ -37,7 +37,7 @@ TEST(DarexValidation, Example14IsSolvedWithTheCorrectedEntry) {
   // R singular, Q indefinite: the stabilising X has X(3,3) = -9.9 (BB02AD states 0).
   const BenchmarkExample e = MakeDarex(1, 4);
   const RiccatiResult r = SolveDare(e.A, e.B, e.Q, e.R);
-  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR((*r.solution)(2, 2), -9.9, 1e-12);
   EXPECT_NEAR((*r.solution)(0, 0), 1e5, 1e-9);
   EXPECT_NEAR((*r.solution)(1, 1), 1e3, 1e-11);
@@ -61,7 +61,7 @@ TEST(DarexValidation, Example25MarginIsSqrtFiveOverTau) {
   // The tolerances are 5 times the largest error measured (docs/adr/0003-riccati-routes.md).
   for (double tau : {1e4, 1e6, 1e8}) {
     const BenchmarkRun run = RunBenchmarkExample(MakeDarex(2, 5, {{tau, 1.0, 1.0, 0.25}, 0}));
-    ASSERT_TRUE(run.result.solved()) << tau;
+    ASSERT_TRUE(run.result.ok()) << tau;
     EXPECT_NEAR(run.result.stability_margin / Example25Margin(tau), 1.0, 1e-9) << tau;
   }
   // The doubling never separates that pair, and its closed loop (verified by the solver's
@@ -71,8 +71,8 @@ TEST(DarexValidation, Example25MarginIsSqrtFiveOverTau) {
   for (double tau : {1e4, 1e8, 1e10}) {
     const BenchmarkRun run =
         RunBenchmarkExample(MakeDarex(2, 5, {{tau, 1.0, 1.0, 0.25}, 0}), doubling);
-    ASSERT_TRUE(run.result.solved()) << tau << ": " << run.result.message;
-    EXPECT_LE(run.result.normalized_residual, 1e-13) << tau;
+    ASSERT_TRUE(run.result.ok()) << tau << ": " << run.result.message;
+    EXPECT_LE(run.result.residual, 1e-13) << tau;
     EXPECT_NEAR(run.result.stability_margin / Example25Margin(tau), 1.0, 5e-8) << tau;
   }
 }

@@ -42,17 +42,17 @@ TEST(LargeCare, SolvesTheBadlyConditioned150StateProblem) {
   // Refused before as "no stabilising solution" (the basis U1 had rcond 5e-15, below 1e-14).
   const WeaklyControllableCare g = Problem(150);
   const RiccatiResult r = SolveCare(g.A, g.B, g.Q, g.R);
-  ASSERT_TRUE(r.solved()) << ToString(r.status) << ": " << r.message << " [" << r.method << "]";
+  ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message << " [" << r.method << "]";
   const MatrixXd& X = *r.solution;
   EXPECT_GT(X.norm(), 1e12);  // the hard problem it is meant to be
   EXPECT_LT(X.norm(), 1e14);
-  EXPECT_LE(r.normalized_residual, r.residual_tolerance);
+  EXPECT_LE(r.residual, r.tolerance);
   EXPECT_EQ(X, X.transpose());
   EXPECT_GT(r.stability_margin, 0.0);
   EXPECT_GT(IndependentMargin(g, X), 0.0);
   // The residual is the library's definition evaluated independently.
   EXPECT_NEAR(CareResidual(g.A, g.B, g.Q, g.R, {}, {}, X, ResidualPrecision::kExtended).normalized,
-              r.normalized_residual, 1e-3 * r.normalized_residual);
+              r.residual, 1e-3 * r.residual);
   EXPECT_TRUE(std::isfinite(r.condition_estimate));
   EXPECT_GT(r.condition_estimate, 1.0);
 }
@@ -64,7 +64,7 @@ TEST(LargeCare, ConditionEstimateOfThe150StateProblemDoesNotUnderstateItsSensiti
   // numbers). The estimate, 3e14, is the unstructured bound; it is not tight here.
   const WeaklyControllableCare g = Problem(150);
   const RiccatiResult x = SolveCare(g.A, g.B, g.Q, g.R);
-  ASSERT_TRUE(x.solved()) << x.message;
+  ASSERT_TRUE(x.ok()) << x.message;
   const double delta = 1e-8;
   const RiccatiResult y = SolveCare(g.A * (1.0 + delta), g.B, g.Q, g.R);
   // The perturbed problem sits at the same floor: its stabilising candidate is what counts.
@@ -81,7 +81,7 @@ TEST(LargeCare, RefusesThe300StateProblemAtTheDoublePrecisionFloorWithTheFigures
   // reported with its residual, the tolerance, the floor and the condition estimate.
   const WeaklyControllableCare g = Problem(300);
   const RiccatiResult r = SolveCare(g.A, g.B, g.Q, g.R);
-  ASSERT_FALSE(r.solved()) << r.message;
+  ASSERT_FALSE(r.ok()) << r.message;
   EXPECT_FALSE(r.solution.has_value());
   ExpectNoUncertifiedRefusal(r);
   EXPECT_EQ(r.status, RiccatiStatus::kResidualTooLarge) << r.message;
@@ -89,13 +89,13 @@ TEST(LargeCare, RefusesThe300StateProblemAtTheDoublePrecisionFloorWithTheFigures
   EXPECT_NE(r.message.find("tolerance 1e-10"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("condition estimate"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("floor of a double-precision X"), std::string::npos) << r.message;
-  EXPECT_GT(r.normalized_residual, r.residual_tolerance);
-  EXPECT_LE(r.normalized_residual, 10.0 * r.residual_floor_estimate);
+  EXPECT_GT(r.residual, r.tolerance);
+  EXPECT_LE(r.residual, 10.0 * r.residual_floor_estimate);
   EXPECT_TRUE(std::isfinite(r.condition_estimate));
   EXPECT_GT(r.stability_margin, 0.0);
   // One subspace step: the Hamiltonian Schur form, no pencil QZ after it.
   EXPECT_EQ(r.method_used, RiccatiMethod::kHamiltonianSchur) << r.method;
-  EXPECT_FALSE(r.fallback_used) << r.method;
+  EXPECT_FALSE(r.fell_back()) << r.method;
 }
 
 TEST(LargeCare, CandidateThatDoesNotStabiliseIsRefusedWithoutRefinementOrRetry) {
@@ -113,7 +113,7 @@ TEST(LargeCare, CandidateThatDoesNotStabiliseIsRefusedWithoutRefinementOrRetry) 
   EXPECT_NE(r.message.find("tolerance 1e-10"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("not shown unstabilisable"), std::string::npos) << r.message;
   EXPECT_EQ(r.message.find("inf"), std::string::npos) << r.message;
-  EXPECT_EQ(r.refinement_iterations, 0);
+  EXPECT_EQ(r.iterations, 0);
   EXPECT_EQ(r.method_used, RiccatiMethod::kHamiltonianSchur) << r.method;
   EXPECT_EQ(r.method.find("pencil QZ"), std::string::npos) << r.method;
 }

@@ -73,29 +73,29 @@ void CheckInstance(const Instance& instance) {
                r.message + " [" + r.method + "]");
   if (KnownRouteLimitation(e, instance.route)) {
     // A documented limit of an explicitly chosen route: it must refuse, never answer wrongly.
-    EXPECT_FALSE(r.solved());
+    EXPECT_FALSE(r.ok());
     EXPECT_FALSE(r.solution.has_value());
     EXPECT_TRUE(IsRefusal(r.status));
     return;
   }
   switch (RouteExpectation(e, instance.route)) {
     case ExpectedOutcome::kStabilisingSolution: {
-      ASSERT_TRUE(r.solved());
+      ASSERT_TRUE(r.ok());
       const Eigen::MatrixXd& X = *r.solution;
-      EXPECT_LE(r.normalized_residual, ResidualGate(e));
+      EXPECT_LE(r.residual, ResidualGate(e));
       EXPECT_TRUE(galata::testing::MatrixNear(X, X.transpose(), 0.0, 0.0));
       EXPECT_GT(r.stability_margin, 0.0);
       EXPECT_GT(IndependentMargin(e, X), 0.0);
       if (run.relative_error) {
         // First-order forward error: condition x residual (safety factor 10), plus rounding
         // of the reference itself.
-        EXPECT_LE(*run.relative_error, 10.0 * r.condition_estimate * r.normalized_residual + 4.0 * kEps)
-            << "condition " << r.condition_estimate << ", residual " << r.normalized_residual;
+        EXPECT_LE(*run.relative_error, 10.0 * r.condition_estimate * r.residual + 4.0 * kEps)
+            << "condition " << r.condition_estimate << ", residual " << r.residual;
       }
       break;
     }
     case ExpectedOutcome::kNoStabilisingSolution:
-      EXPECT_FALSE(r.solved());
+      EXPECT_FALSE(r.ok());
       EXPECT_FALSE(r.solution.has_value());
       if (e.expected_status) {
         EXPECT_EQ(r.status, *e.expected_status)
@@ -103,7 +103,7 @@ void CheckInstance(const Instance& instance) {
       }
       break;
     case ExpectedOutcome::kBeyondDoublePrecision:
-      EXPECT_FALSE(r.solved()) << e.expectation;
+      EXPECT_FALSE(r.ok()) << e.expectation;
       EXPECT_FALSE(r.solution.has_value());
       EXPECT_TRUE(IsRefusal(r.status));
       break;
@@ -112,12 +112,12 @@ void CheckInstance(const Instance& instance) {
 
 void CheckRoutesAgree(const BenchmarkExample& e, RiccatiMethod a, RiccatiMethod b) {
   const BenchmarkRun ra = RunBenchmarkExample(e, Route(a)), rb = RunBenchmarkExample(e, Route(b));
-  if (!ra.result.solved() || !rb.result.solved()) return;  // refusals are checked elsewhere
+  if (!ra.result.ok() || !rb.result.ok()) return;  // refusals are checked elsewhere
   const Eigen::MatrixXd& Xa = *ra.result.solution;
   const Eigen::MatrixXd& Xb = *rb.result.solution;
   const double difference = (Xa - Xb).norm() / Xb.norm();
-  const double allowed = 10.0 * (ra.result.condition_estimate * ra.result.normalized_residual +
-                                 rb.result.condition_estimate * rb.result.normalized_residual) +
+  const double allowed = 10.0 * (ra.result.condition_estimate * ra.result.residual +
+                                 rb.result.condition_estimate * rb.result.residual) +
                          4.0 * kEps;
   EXPECT_LE(difference, allowed) << e.label << ": " << RouteName(a) << " vs " << RouteName(b);
 }

@@ -11,6 +11,7 @@
 
 namespace galata {
 
+// The evidence is the solve's (SolveResult is an Evidence).
 struct TrimResult {
   TrimProblem problem;
   SolveResult solve;
@@ -18,7 +19,8 @@ struct TrimResult {
   std::vector<std::string> variable_names;  // the free variables, in solver order
   std::vector<std::string> equation_names;
   Eigen::VectorXd equation_values;      // at the last iterate
-  bool trimmed() const { return solve.converged() && point.has_value(); }
+  Outcome outcome() const { return solve.outcome(); }
+  bool ok() const { return solve.ok() && point.has_value(); }
 };
 
 TrimResult Trim(const AircraftModel& model, const TrimProblem& problem, SolverId solver,

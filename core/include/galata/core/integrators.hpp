@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "galata/core/evidence.hpp"
 #include <Eigen/Core>
 
 namespace galata {
@@ -39,6 +40,7 @@ enum class IntegrationStatus {
   kNonFiniteState,
 };
 const char* ToString(IntegrationStatus status);
+Outcome ToOutcome(IntegrationStatus status);
 
 struct DormandPrinceOptions {
   double relative_tolerance = 1e-8;
@@ -51,12 +53,14 @@ struct DormandPrinceOptions {
 
 // The solution of one Dormand-Prince run: accepted steps and the continuous extension, a
 // fourth-order interpolant between the step points.
-class DenseSolution {
+// Evidence: iterations = accepted steps, evaluations of f, tolerance = the relative
+// tolerance, message on failure.
+class DenseSolution : public Evidence {
  public:
   IntegrationStatus status = IntegrationStatus::kNotRun;
-  long accepted_steps = 0;
   long rejected_steps = 0;
-  long function_evaluations = 0;
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == IntegrationStatus::kSuccess; }
   double t_start = 0.0;
   double t_end = 0.0;         // where the run stopped (equals the requested end on success)
   Eigen::VectorXd x_end;      // state there

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "galata/core/evidence.hpp"
 #include "galata/core/jacobian.hpp"
 
 namespace galata {
@@ -22,6 +23,7 @@ enum class NewtonStatus {
   kEvaluationFailed,
 };
 const char* ToString(NewtonStatus status);
+Outcome ToOutcome(NewtonStatus status);
 
 // J = dF/dx at x (m x n, m == n); returns false if it cannot be evaluated.
 using JacobianFunction = std::function<bool(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian)>;
@@ -37,19 +39,17 @@ struct NewtonOptions {
   void Validate(int num_variables) const;
 };
 
-struct NewtonResult {
+// Evidence: iterations, evaluations (of F), residual = max |F_i| at last_iterate, tolerance,
+// message.
+struct NewtonResult : Evidence {
   NewtonStatus status = NewtonStatus::kNotRun;
   std::optional<Eigen::VectorXd> root;  // set only when status == kConverged
   Eigen::VectorXd last_iterate;         // diagnostics only: NOT a solution unless converged
-  int iterations = 0;
-  int function_evaluations = 0;
   int jacobian_evaluations = 0;
-  double residual_norm = 0.0;  // max |F_i| at last_iterate
-  double tolerance = 0.0;
   std::vector<double> residual_history;  // max |F_i| at each iterate, starting point first
   double jacobian_condition = 0.0;       // 2-norm condition number of J at the last iterate
-  std::string message;
-  bool converged() const { return status == NewtonStatus::kConverged; }
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == NewtonStatus::kConverged; }
 };
 
 // With no Jacobian function, J is formed by central differences (without extrapolation).

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "galata/core/evidence.hpp"
+
 namespace galata {
 
 struct StateSpace {
@@ -17,7 +19,10 @@ struct StateSpace {
   int num_states() const { return static_cast<int>(A.rows()); }
   int num_inputs() const { return static_cast<int>(B.cols()); }
   int num_outputs() const { return static_cast<int>(C.rows()); }
-  bool is_discrete() const { return sample_time_s > 0.0; }
+  TimeDomain domain() const {
+    return sample_time_s > 0.0 ? TimeDomain::kDiscrete : TimeDomain::kContinuous;
+  }
+  bool is_discrete() const { return domain() == TimeDomain::kDiscrete; }
 
   // Throws std::invalid_argument naming the matrix and the sizes when the dimensions are
   // inconsistent, an entry is NaN or infinite, the sample time is negative or non-finite, or

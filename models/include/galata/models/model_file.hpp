@@ -23,7 +23,7 @@ StateSpace LoadSystemText(const std::string& text, const std::string& display_na
 // optional `S` (cross term, n x m) and `E` (descriptor, n x n). Sizes, symmetry of Q and R,
 // finiteness and unknown keys are checked; solvability is the solver's business.
 struct RiccatiProblemFile {
-  bool discrete = false;
+  TimeDomain domain = TimeDomain::kContinuous;
   Eigen::MatrixXd A, B, Q, R, S, E;  // S, E empty when absent
   std::string description;
   int e_line = 0;  // the line of the key E, for a caller that refuses a descriptor (0: absent)

@@ -3,6 +3,8 @@
 // native statuses through one table, tested entry by entry.
 #include <string>
 
+#include "galata/core/evidence.hpp"
+
 namespace galata {
 
 enum class SolveStatus {
@@ -18,6 +20,6 @@ enum class SolveStatus {
 };
 
 const char* ToString(SolveStatus status);
-inline bool IsSuccess(SolveStatus status) { return status == SolveStatus::kConverged; }
+Outcome ToOutcome(SolveStatus status);
 
 }  // namespace galata

@@ -61,22 +61,19 @@ struct SolverOptions {
   void Validate() const;
 };
 
-struct SolveResult {
+// Evidence: method (the algorithm, its derivatives and its linear algebra), message,
+// iterations, evaluations (of equations/objective, derivatives included), residual = max |r_i|
+// at last_iterate, tolerance, wall_time_s.
+struct SolveResult : Evidence {
   SolveStatus status = SolveStatus::kNotRun;
   std::string solver = "none";
   std::string native_status = "solve was not called";
-  std::string message;
-  std::string method;  // how: the algorithm, its derivatives and its linear algebra
-  int iterations = 0;
-  int evaluations = 0;  // equation/objective evaluations the adaptor made (derivatives included)
-  double residual_norm = std::numeric_limits<double>::infinity();  // max |r_i| at last_iterate
-  double tolerance = 0.0;
   double constraint_violation = std::numeric_limits<double>::infinity();  // bound violation
   double objective = std::numeric_limits<double>::quiet_NaN();
-  double wall_time_s = 0.0;
   std::optional<Eigen::VectorXd> solution;  // set only when status == kConverged
   Eigen::VectorXd last_iterate;             // diagnostics only
-  bool converged() const { return status == SolveStatus::kConverged; }
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == SolveStatus::kConverged; }
 };
 
 class Solver {

@@ -28,6 +28,7 @@ std::string Document(nlohmann::json object);
 nlohmann::json JsonNumber(double v);  // null for NaN and infinities (JSON has neither)
 nlohmann::json MatrixJson(const Eigen::MatrixXd& m);
 nlohmann::json EigenvaluesJson(const Eigen::VectorXcd& v);  // [{"re", "im"}, ...]
+nlohmann::json RoutesJson(const std::vector<Route>& routes);  // [{"method", "outcome", "message"}]
 // The closed loop's stability: "not_well_posed" when there is no closed loop.
 std::string StabilityField(robustness::AnalysisStatus status, robustness::StabilityVerdict verdict);
 

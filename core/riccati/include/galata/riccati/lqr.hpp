@@ -11,12 +11,14 @@
 
 namespace galata::riccati {
 
+// The evidence is the Riccati solve's (RiccatiResult is an Evidence).
 struct LqrResult {
-  std::optional<Eigen::MatrixXd> gain;       // K; set only when riccati.solved()
+  std::optional<Eigen::MatrixXd> gain;       // K; set only when riccati.ok()
   std::optional<Eigen::MatrixXd> solution;   // the Riccati solution (often called S or P)
   Eigen::VectorXcd closed_loop_poles;        // eigenvalues of A - BK (empty unless solved)
   RiccatiResult riccati;                     // the full evidence of the Riccati solve
-  bool solved() const { return riccati.solved(); }
+  Outcome outcome() const { return riccati.outcome(); }
+  bool ok() const { return riccati.ok(); }
 };
 
 // S may be empty (no cross term). Same input checks as SolveCare / SolveDare.

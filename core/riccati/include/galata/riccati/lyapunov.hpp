@@ -15,15 +15,14 @@
 
 namespace galata::riccati {
 
-struct LyapunovResult {
+// Evidence: method, message, residual = ||Res||_F / (sum of the Frobenius norms of the
+// terms) in double precision, tolerance (its gate).
+struct LyapunovResult : Evidence {
   LyapunovStatus status = LyapunovStatus::kNotRun;
-  std::string message = "the solver was not called";
   std::optional<Eigen::MatrixXd> solution;  // set only when status == kSolved
   Eigen::MatrixXd unverified_candidate;     // diagnostics only
-  // ||Res||_F / (sum of the Frobenius norms of the terms), in double precision.
-  double normalized_residual = std::numeric_limits<double>::infinity();
-  double residual_tolerance = 0.0;
-  bool solved() const { return status == LyapunovStatus::kSolved; }
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == LyapunovStatus::kSolved; }
 };
 
 // Q must be symmetric; the solution is symmetric. residual_tolerance gates acceptance.

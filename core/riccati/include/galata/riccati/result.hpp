@@ -7,15 +7,19 @@
 
 #include <Eigen/Core>
 
+#include "galata/core/evidence.hpp"
 #include "galata/riccati/options.hpp"
 #include "galata/riccati/residual.hpp"
 #include "galata/riccati/status.hpp"
 
 namespace galata::riccati {
 
-struct RiccatiResult {
+// Evidence: method (the route and its refinement, in words), message, iterations
+// (refinement steps: chord steps on the subspace's closed loop, Newton steps included),
+// residual (below), tolerance (its gate), wall_time_s, and routes: every route kAuto tried, in
+// order, the last one answering (a faster route whose answer failed verification comes first).
+struct RiccatiResult : Evidence {
   RiccatiStatus status = RiccatiStatus::kNotRun;
-  std::string message = "the solver was not called";
 
   // Set only when status == kSolved: the stabilising solution X (symmetric) and the gain K of
   // the feedback u = -K x (CARE: K = R^-1 (B'XE + S'); DARE: K = (R + B'XB)^-1 (B'XA + S')).
@@ -30,13 +34,12 @@ struct RiccatiResult {
   // CARE: -max Re(lambda); DARE: 1 - max |lambda|. Positive means stable.
   double stability_margin = std::numeric_limits<double>::quiet_NaN();
 
-  // ||Res(X)||_F divided by the sum of the Frobenius norms of the equation's terms, in the
-  // caller's coordinates, evaluated in `residual_precision`; the gate it was checked against;
-  // and the same quantity evaluated in double precision (what a double-precision check of X
-  // reports: it can miss the true residual by about cond(R) eps when R is nearly singular).
-  double normalized_residual = std::numeric_limits<double>::infinity();
+  // `residual` is ||Res(X)||_F divided by the sum of the Frobenius norms of the equation's
+  // terms, in the caller's coordinates, evaluated in `residual_precision`;
+  // normalized_residual_double is the same quantity evaluated in double precision (what a
+  // double-precision check of X reports: it can miss the true residual by about cond(R) eps
+  // when R is nearly singular).
   ResidualPrecision residual_precision = ResidualPrecision::kDouble;
-  double residual_tolerance = 0.0;
   double normalized_residual_double = std::numeric_limits<double>::infinity();
   // The first-order change of the normalized residual when the entries of X move by half a
   // unit in the last place: the floor no double-precision X can be expected to beat.
@@ -52,16 +55,14 @@ struct RiccatiResult {
   // Relative size of the last refinement correction, ||dX||_F / ||X||_F (0 if none).
   double last_relative_correction = 0.0;
 
-  RiccatiMethod method_used = RiccatiMethod::kAuto;
-  bool fallback_used = false;     // kAuto: the pencil QZ replaced a faster route's failed answer
-  RiccatiMethod fallback_from = RiccatiMethod::kAuto;  // ... the route it replaced
-  std::string method;             // e.g. "compressed extended pencil QZ ...; 2 chord + 1 Hewer steps"
-  int refinement_iterations = 0;  // steps taken: chord steps (on the subspace's closed loop)
-  int newton_steps = 0;           // ... of which Newton (Kleinman/Hewer) steps
+  RiccatiMethod method_used = RiccatiMethod::kAuto;  // the route that answered
+  int newton_steps = 0;  // refinement steps that were Newton (Kleinman/Hewer) steps
   std::vector<double> residual_history;  // normalized residual of each accepted iterate
-  double wall_time_s = 0.0;              // elapsed time of the solve (not part of the answer)
 
-  bool solved() const { return status == RiccatiStatus::kSolved; }
+  // kAuto only: a faster route's failed answer was replaced (routes has more than one entry).
+  bool fell_back() const { return routes.size() > 1; }
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == RiccatiStatus::kSolved; }
 };
 
 }  // namespace galata::riccati

@@ -2,6 +2,8 @@
 // How a Riccati, Lyapunov or Stein solve ended. Outcomes are statuses, never exceptions; only
 // malformed input (sizes, NaN/Inf, asymmetric Q or R) throws std::invalid_argument.
 
+#include "galata/core/evidence.hpp"
+
 namespace galata::riccati {
 
 enum class RiccatiStatus {
@@ -30,6 +32,7 @@ enum class RiccatiStatus {
   kNumericalFailure,        // QR/QZ did not converge, reordering failed, non-finite numbers
 };
 const char* ToString(RiccatiStatus status);
+Outcome ToOutcome(RiccatiStatus status);
 
 enum class LyapunovStatus {
   kNotRun,
@@ -40,5 +43,6 @@ enum class LyapunovStatus {
   kNumericalFailure,   // Schur/QZ did not converge or non-finite numbers
 };
 const char* ToString(LyapunovStatus status);
+Outcome ToOutcome(LyapunovStatus status);
 
 }  // namespace galata::riccati

@@ -22,7 +22,9 @@ struct DiskMarginOptions {
   LevelSetMethod method = LevelSetMethod::kAuto;
 };
 
-struct DiskMarginResult {
+// Evidence: method, iterations and evaluations of the H-infinity computation behind alpha
+// (`norm` has the rest), message (why it stopped, or how the peak is attained).
+struct DiskMarginResult : Evidence {
   AnalysisStatus status = AnalysisStatus::kNotRun;
   double skew = 0.0;
   double alpha = std::numeric_limits<double>::quiet_NaN();     // alpha_max; 0 if unstable
@@ -39,7 +41,8 @@ struct DiskMarginResult {
   HinfNormResult norm;                                     // the evidence behind alpha
   bool closed_loop_stable = false;
   StabilityVerdict closed_loop_stability = StabilityVerdict::kNotCertified;
-  std::string note;
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == AnalysisStatus::kConverged; }
 };
 
 // The skews accepted: S + (skew - 1)/2 loses log10 |skew| digits to cancellation, three at

@@ -27,7 +27,10 @@ class FrequencyEvaluator {
   int num_states() const { return static_cast<int>(h_.rows()); }
   int num_inputs() const { return num_inputs_; }
   int num_outputs() const { return num_outputs_; }
-  bool is_discrete() const { return sample_time_s_ > 0.0; }
+  TimeDomain domain() const {
+    return sample_time_s_ > 0.0 ? TimeDomain::kDiscrete : TimeDomain::kContinuous;
+  }
+  bool is_discrete() const { return domain() == TimeDomain::kDiscrete; }
   double sample_time_s() const { return sample_time_s_; }
   // The highest meaningful frequency: pi / Ts for a discrete system, +inf otherwise.
   double nyquist_rad_s() const;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "galata/core/state_space.hpp"
+#include "galata/robustness/status.hpp"
 
 namespace galata::robustness {
 
@@ -17,14 +18,18 @@ struct ChannelResponse {
   std::vector<double> phase_deg;     // unwrapped: consecutive values differ by < 180 deg
 };
 
-struct FrequencyResponseResult {
+// Evidence: method, evaluations (frequencies). A direct evaluation: ok once computed (a
+// frequency on a pole is listed in pole_hits, not a failure).
+struct FrequencyResponseResult : Evidence {
+  AnalysisStatus status = AnalysisStatus::kNotRun;
   std::vector<double> frequency_rad_s;
   std::vector<Eigen::MatrixXcd> response;  // one outputs x inputs matrix per frequency
   std::vector<ChannelResponse> channels;   // every (output, input) pair, output-major
   std::vector<int> pole_hits;         // indices where a frequency falls on a pole: G is not finite
-  std::string method = "hessenberg";  // Laub (1981): one reduction, O(n^2) per frequency
   int num_states = 0;
   double sample_time_s = 0.0;
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == AnalysisStatus::kConverged; }
 };
 
 // Throws std::invalid_argument for a malformed system or a negative or non-finite frequency.

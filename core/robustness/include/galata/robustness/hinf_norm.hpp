@@ -30,7 +30,11 @@ struct HinfNormOptions {
   void Validate() const;  // throws std::invalid_argument naming the field and the range
 };
 
-struct HinfNormResult {
+// Evidence: method ("level_set/<crossing method>"), message (why it stopped, or how the peak
+// is attained), iterations (level-set steps, one eigenvalue problem each), evaluations
+// (frequency-wise), residual = the bracket's relative width (upper - lower) / upper, and
+// tolerance = the relative tolerance it was held to.
+struct HinfNormResult : Evidence {
   AnalysisStatus status = AnalysisStatus::kNotRun;
   // Attained value, within relative_tolerance of the norm when converged; +inf when the
   // system is unstable; NaN when the iteration did not converge (see the bounds).
@@ -39,17 +43,14 @@ struct HinfNormResult {
   double frequency_rad_s = std::numeric_limits<double>::quiet_NaN();
   double lower_bound = 0.0;  // always a value the gain actually takes
   double upper_bound = std::numeric_limits<double>::infinity();
-  double relative_tolerance = 0.0;
   double band_low_rad_s = 0.0;  // the band searched: all of [0, inf) or [0, pi/Ts]
   double band_high_rad_s = std::numeric_limits<double>::infinity();
-  int iterations = 0;         // level-set steps (one eigenvalue problem each)
-  int evaluations = 0;        // frequency-wise evaluations
-  std::string method;         // "level_set/<crossing method>"
   int eigenproblem_size = 0;  // of the last level-set step
   // True when converged: a certified bracket [lower_bound, upper_bound] whose relative width
   // is the tolerance, at most kMaxRelativeTolerance; never a grid bound.
   bool is_exact = false;
-  std::string note;
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == AnalysisStatus::kConverged; }
 };
 
 // ||G||_inf of a continuous or discrete system.

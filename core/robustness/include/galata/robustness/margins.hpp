@@ -48,7 +48,9 @@ struct MarginOptions {
   LevelSetMethod method = LevelSetMethod::kAuto;
 };
 
-struct MarginReport {
+// Evidence: method (the eigenvalue problems the crossovers came from), message (why it did
+// not converge, if it did not). `notes` are observations on the crossovers found.
+struct MarginReport : Evidence {
   AnalysisStatus status = AnalysisStatus::kNotRun;
   std::vector<GainMargin> gain_margins;    // ascending frequency
   std::vector<PhaseMargin> phase_margins;  // ascending frequency
@@ -68,8 +70,9 @@ struct MarginReport {
   double closed_loop_spectral_abscissa = std::numeric_limits<double>::quiet_NaN();
   StabilityVerdict closed_loop_stability = StabilityVerdict::kNotCertified;
   bool unit_gain_everywhere = false;  // |L| = 1 at every frequency: a crossover band
-  std::string method;  // the eigenvalue problems the crossovers came from
   std::vector<std::string> notes;
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == AnalysisStatus::kConverged; }
 };
 
 // Throws std::invalid_argument unless the loop is a valid 1x1 system.

@@ -18,18 +18,18 @@ namespace galata::robustness {
 enum class PeakBound { kLowerBound, kExact };
 const char* ToString(PeakBound bound);  // "lower_bound", "exact"
 
-struct Peak {
+// Evidence: method ("grid", "grid+local", "level_set/..."), evaluations (frequency-wise),
+// iterations (level-set steps, when exact), tolerance (relative, when exact).
+struct Peak : Evidence {
   AnalysisStatus status = AnalysisStatus::kNotRun;
   double value = std::numeric_limits<double>::quiet_NaN();
   double frequency_rad_s = std::numeric_limits<double>::quiet_NaN();
-  std::string method;                 // "grid", "grid+local", "level_set/..."
   PeakBound bound = PeakBound::kLowerBound;
   double band_low_rad_s = 0.0;        // the band searched
   double band_high_rad_s = 0.0;
-  int points = 0;      // frequency-wise evaluations spent
-  int iterations = 0;  // level-set steps, when exact
-  double relative_tolerance = std::numeric_limits<double>::quiet_NaN();  // when exact
   bool is_exact() const { return bound == PeakBound::kExact; }
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == AnalysisStatus::kConverged; }
 };
 
 // The maximum over the grid's points: a lower bound. `values`, if given, receives the value

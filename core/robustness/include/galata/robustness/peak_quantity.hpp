@@ -28,6 +28,7 @@ class PeakQuantity {
 
   PeakKind kind() const { return kind_; }
   double skew() const { return skew_; }
+  TimeDomain domain() const { return source_->domain(); }
   bool is_discrete() const { return source_->is_discrete(); }
   double nyquist_rad_s() const { return source_->nyquist_rad_s(); }
 

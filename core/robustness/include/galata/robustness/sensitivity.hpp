@@ -35,7 +35,9 @@ struct SensitivityOptions {
   LevelSetMethod method = LevelSetMethod::kAuto;
 };
 
-struct SensitivityReport {
+// Evidence: method, iterations and evaluations of the two exact peaks together (ms_evidence and
+// mt_evidence have each one's), message (why it stopped).
+struct SensitivityReport : Evidence {
   AnalysisStatus status = AnalysisStatus::kNotRun;
   double ms = std::numeric_limits<double>::quiet_NaN();  // ||S||_inf (+inf if unstable)
   double ms_frequency_rad_s = std::numeric_limits<double>::quiet_NaN();
@@ -45,7 +47,8 @@ struct SensitivityReport {
   GuaranteedMargins guaranteed;  // refused, with the reason, for a MIMO loop
   bool closed_loop_stable = false;
   StabilityVerdict closed_loop_stability = StabilityVerdict::kNotCertified;
-  std::string note;
+  Outcome outcome() const { return ToOutcome(status); }
+  bool ok() const { return status == AnalysisStatus::kConverged; }
 };
 
 // Exact peaks by the level-set iteration, each value read frequency by frequency without an

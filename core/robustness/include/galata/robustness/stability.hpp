@@ -17,6 +17,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "galata/core/evidence.hpp"
+
 namespace galata::robustness {
 
 enum class StabilityVerdict {
@@ -30,7 +32,7 @@ const char* ToString(StabilityVerdict verdict);  // "stable", "unstable", "on_bo
 struct StabilityCertificate {
   bool ok = false;  // false when the eigenvalue solver failed (verdict is then kNotCertified)
   StabilityVerdict verdict = StabilityVerdict::kNotCertified;
-  bool discrete = false;
+  TimeDomain domain = TimeDomain::kContinuous;
   Eigen::VectorXcd poles;        // s-plane (continuous) or z-plane (discrete)
   Eigen::VectorXd error_bounds;  // on each pole; 0 for a pole the balancing isolated
   // The eigenvalues of the matrix certified: the poles, or z - 1 for the delta form.
@@ -54,6 +56,6 @@ StabilityCertificate CertifyContinuousStability(const Eigen::MatrixXd& a);
 // Discrete time, from the delta form F = A - I: the poles are 1 + eig(F).
 StabilityCertificate CertifyDiscreteStability(const Eigen::MatrixXd& a_minus_identity);
 // Either, from A itself (the delta form is formed here: exact for entries of A in [0.5, 2]).
-StabilityCertificate CertifyStability(const Eigen::MatrixXd& a, bool discrete);
+StabilityCertificate CertifyStability(const Eigen::MatrixXd& a, TimeDomain domain);
 
 }  // namespace galata::robustness

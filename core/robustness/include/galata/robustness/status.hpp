@@ -2,6 +2,8 @@
 // The outcome of a robustness computation. An algorithm's outcome is a status, never an
 // exception; exceptions are for bad input only.
 
+#include "galata/core/evidence.hpp"
+
 namespace galata::robustness {
 
 enum class AnalysisStatus {
@@ -16,6 +18,6 @@ enum class AnalysisStatus {
 };
 
 const char* ToString(AnalysisStatus status);
-inline bool IsSuccess(AnalysisStatus status) { return status == AnalysisStatus::kConverged; }
+Outcome ToOutcome(AnalysisStatus status);
 
 }  // namespace galata::robustness
