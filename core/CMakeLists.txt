@@ -19,6 +19,8 @@ if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The one LAPACK binding, beneath the linear-systems libraries and the Ipopt adaptor's KKT solver.
+add_subdirectory(lapack)      # galata::lapack
 # Linear-systems analysis, each its own library target on top of galata::core.
 add_subdirectory(robustness)  # galata::robustness: frequency response, margins, H-infinity
 add_subdirectory(riccati)     # galata::riccati: CARE/DARE, Lyapunov/Stein, LQR

@@ -20,7 +20,7 @@ galata_add_library(NAME galata_solver_ceres EXPORT_NAME solver_ceres
 galata_add_library(NAME galata_solver_ipopt EXPORT_NAME solver_ipopt
   SOURCES ipopt/ipopt_solver.cpp ipopt/dense_kkt_solver.cpp ipopt/lagrangian_hessian.cpp
   PUBLIC galata::solvers
-  PRIVATE PkgConfig::IPOPT PkgConfig::LAPACKE)
+  PRIVATE PkgConfig::IPOPT galata::lapack)
 
 galata_add_library(NAME galata_solver_nlopt EXPORT_NAME solver_nlopt
   SOURCES nlopt/nlopt_solver.cpp nlopt/local_maximize.cpp nlopt/nlopt_status.cpp

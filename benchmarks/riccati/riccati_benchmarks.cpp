@@ -18,15 +18,13 @@
 // closed-loop eigenvalues) and the condition estimate, as a user's call does.
 #include <benchmark/benchmark.h>
 
-#include "galata/core/linear_algebra_provider.hpp"
 
 #include <random>
 #include <vector>
 
-#include <lapacke.h>
-
 #include <Eigen/Eigenvalues>
 
+#include "galata/lapack/lapack.hpp"
 #include "galata/riccati/care.hpp"
 #include "galata/riccati/dare.hpp"
 #include "galata/riccati/options.hpp"
@@ -133,14 +131,11 @@ void BM_HamiltonianSchur(benchmark::State& state) {
   const Eigen::Index n = g.A.rows();
   Eigen::MatrixXd H(2 * n, 2 * n);
   H << g.A, -(g.B * g.B.transpose()), -g.Q, -g.A.transpose();  // R = I
-  const lapack_int N = static_cast<lapack_int>(2 * n);
-  std::vector<double> wr(2 * n), wi(2 * n), vs(4 * n * n);
-  lapack_int sdim = 0, info = 0;
+  int info = 0;
   for (auto _ : state) {
-    Eigen::MatrixXd T = H;
-    info = LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', 'N', nullptr, N, T.data(), N, &sdim, wr.data(),
-                         wi.data(), vs.data(), N);
-    benchmark::DoNotOptimize(T.data());
+    const lapack::RealSchur form = lapack::ComputeRealSchur(H, true);  // the route's own step
+    info = form.info;
+    benchmark::DoNotOptimize(form.T.data());
   }
   if (info != 0) state.SkipWithError("DGEES failed");
 }
@@ -148,13 +143,3 @@ BENCHMARK(BM_HamiltonianSchur)->Args({150, 0})->Args({300, 0})->Unit(benchmark::
 
 }  // namespace
 }  // namespace galata::riccati
-
-// The provider every figure above was measured on, in the console header and the JSON context.
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("lapack_blas", galata::CurrentLinearAlgebraProvider().name);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

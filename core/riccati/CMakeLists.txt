@@ -1,10 +1,9 @@
 # galata::riccati: CARE/DARE (ordered Schur / extended-pencil QZ + Newton refinement),
-# Lyapunov/Stein solvers and LQR. LAPACK (through LAPACKE) stays behind src/lapack.hpp.
+# Lyapunov/Stein solvers and LQR. LAPACK through galata::lapack.
 galata_add_library(NAME galata_riccati EXPORT_NAME riccati HEADERS_BASE_DIR include
   SOURCES
   src/status.cpp
   src/input_checks.cpp
-  src/lapack.cpp
   src/quasi_triangular.cpp
   src/lyapunov.cpp
   src/residual.cpp
@@ -23,7 +22,7 @@ galata_add_library(NAME galata_riccati EXPORT_NAME riccati HEADERS_BASE_DIR incl
   src/dare.cpp
   src/lqr.cpp
   PUBLIC galata::core
-  PRIVATE PkgConfig::LAPACKE)
+  PRIVATE galata::lapack)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

@@ -3,7 +3,7 @@
 galata_add_library(NAME galata_robustness EXPORT_NAME robustness HEADERS_BASE_DIR include
   SOURCES
   src/status.cpp
-  src/lapack_eigen.cpp
+  src/eigenvalue_bounds.cpp
   src/checks.cpp
   src/stability.cpp
   src/frequency_evaluator.cpp
@@ -19,7 +19,7 @@ galata_add_library(NAME galata_robustness EXPORT_NAME robustness HEADERS_BASE_DI
   src/sensitivity.cpp
   src/singular_values.cpp
   PUBLIC galata::core
-  PRIVATE PkgConfig::LAPACKE)
+  PRIVATE galata::lapack)
 
 if(GALATA_BUILD_TESTS)
   # The shared test systems, compiled once (an Eigen eigen- and LU-solver instantiation that

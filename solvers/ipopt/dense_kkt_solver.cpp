@@ -8,7 +8,8 @@
 #include <vector>
 
 #include <HSLLoader.h>
-#include <lapacke.h>
+
+#include "galata/lapack/lapack.hpp"
 
 namespace galata::ipopt_detail {
 namespace {
@@ -17,7 +18,6 @@ std::atomic<long long> factorizations{0};
 
 // IW holds [offset of the dense factor in A, n, spare, pivots...].
 constexpr int kIwHeader = 3;
-int WorkspaceLength(int n) { return 64 * std::max(n, 1); }  // DSYTRF's blocked workspace
 
 void ClearInfo(int* info) { std::fill(info, info + 20, 0); }
 
@@ -43,12 +43,12 @@ void DenseMa27Ad(int* n, int* nz, const int* irn, const int* icn, int*, int*, in
       return;
     }
   const long long order = *n;
-  const long long la = *nz + order * (order + 1) + WorkspaceLength(*n);
+  const long long la = *nz + order * (order + 1);
   if (la > std::numeric_limits<int>::max() / 8) {  // Ipopt allocates 5 x NRLNEC as an int
     info[0] = -4;
     return;
   }
-  info[4] = static_cast<int>(la);  // NRLNEC: values, the dense factor, the scaling, DSYTRF's work
+  info[4] = static_cast<int>(la);  // NRLNEC: values, the dense factor, the scaling
   info[5] = kIwHeader + *n;                   // NIRNEC: header and pivots
   info[8] = static_cast<int>(order * order);  // reals held by the factor
   info[9] = *n;
@@ -61,7 +61,7 @@ void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int
   factorizations.fetch_add(1, std::memory_order_relaxed);
   ClearInfo(info);
   const int order = *n;
-  const long long needed = *nz + static_cast<long long>(order) * (order + 1) + WorkspaceLength(order);
+  const long long needed = *nz + static_cast<long long>(order) * (order + 1);
   if (*liw < kIwHeader + order) {
     info[0] = -3;
     info[1] = kIwHeader + order;
@@ -76,7 +76,6 @@ void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int
   const long long nn = static_cast<long long>(order) * order;
   double* f = a + *nz;
   double* scale = f + nn;
-  double* work = scale + order;
   std::fill(f, f + nn, 0.0);
   auto at = [&](int i, int j) -> double& { return f[i + static_cast<long long>(j) * order]; };
   for (int k = 0; k < *nz; ++k) {
@@ -116,8 +115,7 @@ void DenseMa27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int
   iw[0] = *nz;
   iw[1] = order;
   iw[2] = 0;
-  const lapack_int status =
-      LAPACKE_dsytrf_work(LAPACK_COL_MAJOR, 'L', order, f, order, ipiv, work, WorkspaceLength(order));
+  const int status = lapack::FactorSymmetricIndefinite(f, order, ipiv);
   if (status < 0) {
     info[0] = -5;
     return;
@@ -158,7 +156,7 @@ void DenseMa27Cd(int* n, double* a, int*, int* iw, int*, double*, int*, double* 
   const double* f = a + iw[0];
   const double* scale = f + static_cast<long long>(order) * order;
   for (int i = 0; i < order; ++i) rhs[i] *= scale[i];
-  LAPACKE_dsytrs_work(LAPACK_COL_MAJOR, 'L', order, 1, f, order, iw + kIwHeader, rhs, order);
+  lapack::SolveSymmetricIndefinite(f, order, iw + kIwHeader, rhs);
   for (int i = 0; i < order; ++i) rhs[i] *= scale[i];
 }
 

@@ -8,7 +8,7 @@
 #include "doubling.hpp"
 #include "evidence.hpp"
 #include "format.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "power_of_two.hpp"
 #include "subspace.hpp"
 
@@ -56,7 +56,7 @@ bool StabilisingCandidate(Equation equation, const Coefficients& s, const Eigen:
   } else {
     // No orthogonal factorization of a descriptor closed loop: Newton steps only.
     int info = 0;
-    const Eigen::VectorXcd ev = GeneralizedEigenvalues(Ac, s.E, info);
+    const Eigen::VectorXcd ev = lapack::QzEigenvalues(Ac, s.E, info);
     if (info != 0 || !ev.allFinite()) return false;
     worst = discrete ? ev.cwiseAbs().maxCoeff() : ev.real().maxCoeff();
   }
@@ -274,7 +274,7 @@ Attempt RunRoute(Equation equation, const Coefficients& c, const Scaling& scalin
   const Eigen::MatrixXd Ac = ClosedLoop(equation, c, X, K);
   int info = 0;
   result.closed_loop_eigenvalues =
-      c.has_e ? GeneralizedEigenvalues(Ac, c.E, info) : Eigenvalues(Ac, info);
+      c.has_e ? lapack::QzEigenvalues(Ac, c.E, info) : lapack::SchurEigenvalues(Ac, info);
   if (info != 0 || !result.closed_loop_eigenvalues.allFinite()) {
     result.status = RiccatiStatus::kNumericalFailure;
     result.message = "the closed-loop eigenvalues could not be computed";

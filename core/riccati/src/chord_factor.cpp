@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "quasi_triangular.hpp"
 
 namespace galata::riccati::detail {
@@ -74,15 +74,15 @@ Eigen::MatrixXd ChordFactor::SolveAdjoint(const Eigen::MatrixXd& C) const {
 }
 
 void ChordFactor::FinishBlocks() {
-  blocks = DiagonalBlockStarts(Lambda);
+  blocks = lapack::DiagonalBlockStarts(Lambda);
   Lambda_flip = Flip(Lambda.transpose());
-  blocks_flip = DiagonalBlockStarts(Lambda_flip);
+  blocks_flip = lapack::DiagonalBlockStarts(Lambda_flip);
   available = true;
 }
 
 bool ClosedLoopChord(const Eigen::MatrixXd& Ac, bool discrete, ChordFactor& chord, double& worst,
                      std::string& message) {
-  RealSchur schur = ComputeRealSchur(Ac, true);
+  lapack::RealSchur schur = lapack::ComputeRealSchur(Ac, true);
   if (schur.info != 0) {
     message = "the QR algorithm did not converge on the closed loop, info " +
               std::to_string(schur.info);

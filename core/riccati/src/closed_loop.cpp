@@ -5,7 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "matrix_equation.hpp"
 #include "power_of_two.hpp"
 
@@ -54,7 +54,7 @@ bool SolveSymmetric(const Eigen::MatrixXd& M, const Eigen::MatrixXd& rhs, Eigen:
     out = llt.solve(rhs);
     return out.allFinite();
   }
-  if (!(ReciprocalCondition(M) >= singular_rcond)) return false;
+  if (!(lapack::ReciprocalCondition(M) >= singular_rcond)) return false;
   out = Eigen::PartialPivLU<Eigen::MatrixXd>(M).solve(rhs);
   return out.allFinite();
 }
@@ -84,7 +84,7 @@ Eigen::MatrixXd ClosedLoop(Equation equation, const Coefficients& c, const Eigen
   Eigen::MatrixXd Ahat = c.A;
   if (c.has_s) Ahat -= Wt.transpose() * llt.matrixL().solve(c.S.transpose());
   const Eigen::MatrixXd IGX = Eigen::MatrixXd::Identity(n, n) + Wt.transpose() * (Wt * X);
-  const double rcond = ReciprocalCondition(IGX);
+  const double rcond = lapack::ReciprocalCondition(IGX);
   if (!(rcond > 0.0)) return direct;
   Eigen::MatrixXd pushed = Eigen::PartialPivLU<Eigen::MatrixXd>(IGX).solve(Ahat);
   if (!pushed.allFinite()) return direct;

@@ -9,7 +9,7 @@
 #include <Eigen/SVD>
 
 #include "format.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "power_of_two.hpp"
 
 namespace galata::riccati::detail {
@@ -24,7 +24,7 @@ constexpr double kModeBand = 1e-8;
 std::vector<std::complex<double>> DistinctModes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& E,
                                                 bool has_e, double scale) {
   int info = 0;
-  const Eigen::VectorXcd all = has_e ? GeneralizedEigenvalues(A, E, info) : Eigenvalues(A, info);
+  const Eigen::VectorXcd all = has_e ? lapack::QzEigenvalues(A, E, info) : lapack::SchurEigenvalues(A, info);
   std::vector<std::complex<double>> modes;
   if (info != 0) return modes;
   for (Eigen::Index i = 0; i < all.size(); ++i) {

@@ -10,7 +10,7 @@
 
 #include "cross_term.hpp"
 #include "format.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "power_of_two.hpp"
 
 namespace galata::riccati::detail {
@@ -66,11 +66,11 @@ bool CayleyStart(Eigen::MatrixXd& A, Eigen::MatrixXd& G, Eigen::MatrixXd& H, dou
     return fail("no Cayley shift: the Hamiltonian's spectral radius estimates are not finite");
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd Ag = A - gamma * I;
-  if (!(ReciprocalCondition(Ag) >= 1e-8)) return fail("A - gamma I is ill conditioned");
+  if (!(lapack::ReciprocalCondition(Ag) >= 1e-8)) return fail("A - gamma I is ill conditioned");
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu_a(Ag), lu_at(Ag.transpose());
   const Eigen::MatrixXd AgtH = lu_at.solve(H);  // A_g^-T H; its transpose is H A_g^-1
   const Eigen::MatrixXd W = Ag + G * AgtH;
-  if (!(ReciprocalCondition(W) >= 1e-8))
+  if (!(lapack::ReciprocalCondition(W) >= 1e-8))
     return fail("A_g + G A_g^-T H is ill conditioned (gamma near an eigenvalue)");
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu_w(W);
   const Eigen::MatrixXd Winv = lu_w.inverse();
@@ -92,7 +92,7 @@ bool DoublingApplies(const Coefficients& c, double rcond_threshold, std::string*
   if (c.has_e) return refuse("it needs E = I");
   Eigen::LLT<Eigen::MatrixXd> llt(c.R);
   if (llt.info() != Eigen::Success) return refuse("R is not positive definite");
-  const double r_rcond = ReciprocalCondition(c.R);
+  const double r_rcond = lapack::ReciprocalCondition(c.R);
   if (!(r_rcond >= rcond_threshold)) {
     return refuse("R is ill conditioned (rcond " + Sig(r_rcond) + ", below " +
                   Sig(rcond_threshold) + ")");

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "power_of_two.hpp"
 
 namespace galata::riccati::detail {
@@ -69,7 +69,7 @@ double InvertedMatrixRcond(Equation equation, const Coefficients& c, const Eigen
   Eigen::MatrixXd M = c.R;
   if (equation == Equation::kDare) M += c.B.transpose() * X * c.B;
   M = 0.5 * (M + M.transpose()).eval();
-  return ReciprocalCondition(M);
+  return lapack::ReciprocalCondition(M);
 }
 
 }  // namespace galata::riccati::detail

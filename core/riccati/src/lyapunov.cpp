@@ -4,7 +4,7 @@
 #include <string>
 
 #include "input_checks.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "matrix_equation.hpp"
 #include "quasi_triangular.hpp"
 
@@ -124,28 +124,28 @@ MatrixEquationSolution SolveMatrixEquation(bool discrete, const Eigen::MatrixXd&
   MatrixEquationSolution out;
   Eigen::MatrixXd left, right;  // A = left S right', E = left T right'
   if (E == nullptr) {
-    RealSchur schur = ComputeRealSchur(A, true);
+    lapack::RealSchur schur = lapack::ComputeRealSchur(A, true);
     if (schur.info != 0) {
       out.message = "the real Schur decomposition (DGEES) failed, info " +
                     std::to_string(schur.info);
       return out;
     }
     out.Y = schur.U.transpose() * C * schur.U;
-    const std::vector<int> blocks = DiagonalBlockStarts(schur.T);
+    const std::vector<int> blocks = lapack::DiagonalBlockStarts(schur.T);
     out.perturbed =
         (discrete ? SolveQuasiTriangular(&schur.T, &schur.T, nullptr, nullptr, -1.0, blocks, out.Y)
                   : SolveQuasiTriangular(&schur.T, nullptr, nullptr, &schur.T, 1.0, blocks, out.Y))
             .perturbed;
     out.Y = schur.U * out.Y * schur.U.transpose();
   } else {
-    GeneralizedSchur qz = ComputeGeneralizedSchur(A, *E, true, true);
+    lapack::GeneralizedSchur qz = lapack::ComputeGeneralizedSchur(A, *E, true, true);
     if (qz.info != 0) {
       out.message = "the QZ decomposition (DGGES) failed, info " + std::to_string(qz.info);
       return out;
     }
     // A'YE = Z S' (Q'YQ) T Z': the equation for Q'YQ has right-hand side Z'CZ.
     out.Y = qz.Z.transpose() * C * qz.Z;
-    const std::vector<int> blocks = DiagonalBlockStarts(qz.S);
+    const std::vector<int> blocks = lapack::DiagonalBlockStarts(qz.S);
     out.perturbed =
         (discrete ? SolveQuasiTriangular(&qz.S, &qz.S, &qz.T, &qz.T, -1.0, blocks, out.Y)
                   : SolveQuasiTriangular(&qz.S, &qz.T, &qz.T, &qz.S, 1.0, blocks, out.Y))

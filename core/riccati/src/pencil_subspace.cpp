@@ -11,7 +11,7 @@
 
 #include "cross_term.hpp"
 #include "format.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "power_of_two.hpp"
 #include "spectral_split.hpp"
 
@@ -26,7 +26,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // triangular with the blocks of S; entries below them are never computed and stay exactly 0.
 Eigen::MatrixXd QuasiTriangularLeftSolve(const Eigen::MatrixXd& S, const Eigen::MatrixXd& T) {
   const Eigen::Index n = S.rows();
-  const std::vector<int> starts = DiagonalBlockStarts(S);
+  const std::vector<int> starts = lapack::DiagonalBlockStarts(S);
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
   for (auto it = starts.rbegin(); it != starts.rend(); ++it) {
     const Eigen::Index i = *it, size = (i + 1 < n && S(i + 1, i) != 0.0) ? 2 : 1;
@@ -76,7 +76,7 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   // equations; the top 2n rows of W'[L M] (first 2n columns) keep the finite spectrum and
   // the deflating subspace in [x; lambda] (Van Dooren 1981; SLICOT SB02OY).
   Eigen::MatrixXd Lx = L.leftCols(2 * n), Mx = M.leftCols(2 * n);
-  if (ApplyQlTranspose(L.rightCols(m), {&Lx, &Mx}) != 0) {
+  if (lapack::ApplyQlTranspose(L.rightCols(m), {&Lx, &Mx}) != 0) {
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = "the QL compression of the extended pencil failed";
     return out;
@@ -89,7 +89,7 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
     // costs about half a QZ; the transform needs L + M well conditioned (z = -1 is no
     // eigenvalue), and the caller falls back to QZ when the answer fails verification.
     const Eigen::MatrixXd sum = Lc + Mc;
-    const double rcond = ReciprocalCondition(sum);
+    const double rcond = lapack::ReciprocalCondition(sum);
     if (!(rcond >= 1e-8)) {
       out.status = RiccatiStatus::kNumericalFailure;
       out.message = "the Cayley transform is ill conditioned: rcond(L + M) = " + Sig(rcond);
@@ -97,7 +97,7 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
     }
     Eigen::PartialPivLU<Eigen::MatrixXd> lu(sum);
     const Eigen::MatrixXd Cay = lu.solve(Lc - Mc);
-    RealSchur schur;
+    lapack::RealSchur schur;
     if (!OrderedStableSchur(Cay, n, boundary_factor, "Cayley transform of the symplectic pencil",
                             schur, out))
       return out;
@@ -113,8 +113,8 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   // M - mu L it comes out on top already. An eigenvalue z = 0 (A singular) is mu = infinity
   // there, beta = 0: stable, and handled below.
   const bool reversed = discrete;
-  GeneralizedSchur qz = reversed ? ComputeGeneralizedSchur(Mc, Lc, false, true)
-                                 : ComputeGeneralizedSchur(Lc, Mc, false, true);
+  lapack::GeneralizedSchur qz = reversed ? lapack::ComputeGeneralizedSchur(Mc, Lc, false, true)
+                                 : lapack::ComputeGeneralizedSchur(Lc, Mc, false, true);
   if (qz.info != 0) {
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = "the QZ algorithm (DGGES) did not converge, info " + std::to_string(qz.info);
@@ -158,7 +158,7 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   }
   if (any_candidate) {
     // The chordal condition of (alpha, beta) is the same for the pencil and its reverse.
-    const std::vector<double> s = EigenvalueConditions(qz, candidates);
+    const std::vector<double> s = lapack::EigenvalueConditions(qz, candidates);
     for (int i = 0; i < size; ++i) {
       if (!candidates[i]) continue;
       // First-order radius of lambda = alpha/beta for a perturbation eps ||(L, M)||:
@@ -175,7 +175,7 @@ SubspaceResult PencilSubspace(Equation equation, const Coefficients& c, double b
   if (!CertifiedSplit(split, static_cast<int>(n), discrete,
                       std::string(discrete ? "symplectic" : "Hamiltonian") + " pencil", out))
     return out;
-  if (ReorderGeneralizedSchur(qz, split.stable, false) != 0) {
+  if (lapack::ReorderGeneralizedSchur(qz, split.stable, false) != 0) {
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = "reordering the generalized Schur form (DTGSEN) failed";
     return out;

@@ -13,7 +13,7 @@
 #include "doubling.hpp"
 #include "format.hpp"
 #include "input_checks.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "scaling.hpp"
 
 namespace galata::riccati::detail {
@@ -56,7 +56,7 @@ RiccatiResult SolveRiccati(const char* function, Equation equation, const Coeffi
 
   // Preconditions that are outcomes, not input errors.
   if (c.has_e) {
-    const double e_rcond = ReciprocalCondition(c.E);
+    const double e_rcond = lapack::ReciprocalCondition(c.E);
     if (!(e_rcond >= options.singular_rcond)) {
       early.status = RiccatiStatus::kSingularE;
       early.message = "E is singular (rcond " + Sig(e_rcond) +

@@ -11,7 +11,7 @@
 
 #include "cross_term.hpp"
 #include "format.hpp"
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "power_of_two.hpp"
 #include "spectral_split.hpp"
 
@@ -33,7 +33,7 @@ void FinishSubspace(const Coefficients& c, const Eigen::MatrixXd& basis, double 
   out.chord.U1 = basis.topRows(n);
   const Eigen::MatrixXd U2 = basis.bottomRows(n);
   const Eigen::MatrixXd P = c.has_e ? Eigen::MatrixXd(c.E * out.chord.U1) : out.chord.U1;
-  out.rcond = ReciprocalCondition(P);
+  out.rcond = lapack::ReciprocalCondition(P);
   out.chord.lu_pt.compute(P.transpose());
   out.chord.lu_p.compute(P);
   const std::string singular = "the basis U1 of the stable subspace is singular in double "
@@ -64,8 +64,8 @@ void FinishSubspace(const Coefficients& c, const Eigen::MatrixXd& basis, double 
 // axis (the Hamiltonian, or the Cayley transform of a symplectic pencil): Schur form,
 // classification with perturbation radii, reordering. `what` names the matrix in messages.
 bool OrderedStableSchur(const Eigen::MatrixXd& H, Eigen::Index n, double boundary_factor,
-                        const char* what, RealSchur& schur, SubspaceResult& out) {
-  schur = ComputeRealSchur(H, true);
+                        const char* what, lapack::RealSchur& schur, SubspaceResult& out) {
+  schur = lapack::ComputeRealSchur(H, true);
   if (schur.info != 0) {
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = "the QR algorithm (DGEES) did not converge, info " + std::to_string(schur.info);
@@ -87,7 +87,7 @@ bool OrderedStableSchur(const Eigen::MatrixXd& H, Eigen::Index n, double boundar
   }
   if (any_candidate) {
     // First-order radius of a computed eigenvalue: eps ||H||_F / s_i (Wilkinson).
-    const std::vector<double> s = EigenvalueConditions(schur, candidates);
+    const std::vector<double> s = lapack::EigenvalueConditions(schur, candidates);
     for (int i = 0; i < size; ++i) {
       if (!candidates[i]) continue;
       const double radius = (s[i] > 0.0) ? kEps * norm_h / s[i]
@@ -97,7 +97,7 @@ bool OrderedStableSchur(const Eigen::MatrixXd& H, Eigen::Index n, double boundar
   }
   for (int i = 0; i < size; ++i) split.stable_count += split.stable[i];
   if (!CertifiedSplit(split, static_cast<int>(n), false, what, out)) return false;
-  if (ReorderRealSchur(schur, split.stable) != 0) {
+  if (lapack::ReorderRealSchur(schur, split.stable) != 0) {
     out.status = RiccatiStatus::kNumericalFailure;
     out.message = "reordering the Schur form (DTRSEN) failed: eigenvalues too close to swap";
     return false;
@@ -123,7 +123,7 @@ SubspaceResult HamiltonianSubspace(const Coefficients& c, double boundary_factor
   H.topRightCorner(n, n) = -w.G;
   H.bottomLeftCorner(n, n) = -0.5 * (w.Q + w.Q.transpose());
   H.bottomRightCorner(n, n) = -w.A.transpose();
-  RealSchur schur;
+  lapack::RealSchur schur;
   if (!OrderedStableSchur(H, n, boundary_factor, "Hamiltonian", schur, out)) return out;
   out.chord.Lambda = schur.T.topLeftCorner(n, n);
   FinishSubspace(c, schur.U.leftCols(n), singular_rcond, out);

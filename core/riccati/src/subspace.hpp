@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "chord_factor.hpp"
+#include "galata/lapack/lapack.hpp"
 #include "galata/riccati/status.hpp"
 #include "riccati_engine.hpp"
 
@@ -33,11 +34,10 @@ struct SubspaceResult {
 // factor, and the verdict on the basis' conditioning.
 void FinishSubspace(const Coefficients& c, const Eigen::MatrixXd& basis, double singular_rcond,
                     SubspaceResult& out);
-struct RealSchur;
 // The ordered stable Schur form of a real matrix whose stability boundary is the imaginary
 // axis; false (with the status and message in out) unless its split is certified.
 bool OrderedStableSchur(const Eigen::MatrixXd& H, Eigen::Index n, double boundary_factor, const char* what,
-                        RealSchur& schur, SubspaceResult& out);
+                        lapack::RealSchur& schur, SubspaceResult& out);
 
 SubspaceResult HamiltonianSubspace(const Coefficients& c, double boundary_factor,
                                    double singular_rcond);

@@ -9,7 +9,7 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
-#include "lapack.hpp"
+#include "galata/lapack/lapack.hpp"
 
 namespace galata::riccati::detail {
 namespace {
@@ -60,7 +60,7 @@ std::vector<std::complex<double>> Sorted(std::vector<std::complex<double>> v) {
   return v;
 }
 
-void ExpectCanonical(const RealSchur& f, const MatrixXd& A, const char* what) {
+void ExpectCanonical(const lapack::RealSchur& f, const MatrixXd& A, const char* what) {
   const Eigen::Index n = A.rows();
   ASSERT_EQ(f.info, 0) << what;
   const double tol = 10.0 * static_cast<double>(n) * 2.2e-16;  // backward stable: O(n eps)
@@ -86,7 +86,7 @@ void ExpectCanonical(const RealSchur& f, const MatrixXd& A, const char* what) {
 TEST(RealSchurForm, IsLapacksCanonicalFormWithTheKnownEigenvaluesOnBothPaths) {
   for (const int blocks : {3, 8, 24, 27}) {  // n = 9 and 81 (DGEES); 24 and 72 (Eigen's QR)
     const Known k = MakeKnown(blocks);
-    const RealSchur f = ComputeRealSchur(k.A, true);
+    const lapack::RealSchur f = lapack::ComputeRealSchur(k.A, true);
     const std::string what = "n = " + std::to_string(k.A.rows());
     ExpectCanonical(f, k.A, what.c_str());
     std::vector<std::complex<double>> computed;
@@ -94,7 +94,7 @@ TEST(RealSchurForm, IsLapacksCanonicalFormWithTheKnownEigenvaluesOnBothPaths) {
     const auto want = Sorted(k.eigenvalues), got = Sorted(computed);
     for (std::size_t i = 0; i < want.size(); ++i)
       EXPECT_LT(std::abs(got[i] - want[i]), 1e-12) << what << ": eigenvalue " << want[i];
-    const RealSchur values_only = ComputeRealSchur(k.A, false);
+    const lapack::RealSchur values_only = lapack::ComputeRealSchur(k.A, false);
     ASSERT_EQ(values_only.info, 0);
     for (Eigen::Index i = 0; i < k.A.rows(); ++i) {
       EXPECT_EQ(values_only.wr(i), f.wr(i)) << what;  // the same QR, without U
@@ -106,11 +106,11 @@ TEST(RealSchurForm, IsLapacksCanonicalFormWithTheKnownEigenvaluesOnBothPaths) {
 TEST(RealSchurForm, ReordersTheLeftHalfPlaneToTheLeadingBlock) {
   for (const int blocks : {8, 27}) {
     const Known k = MakeKnown(blocks);
-    RealSchur f = ComputeRealSchur(k.A, true);
+    lapack::RealSchur f = lapack::ComputeRealSchur(k.A, true);
     std::vector<int> select(k.A.rows());
     int count = 0;
     for (Eigen::Index i = 0; i < k.A.rows(); ++i) count += select[i] = f.wr(i) < 0.0 ? 1 : 0;
-    ASSERT_EQ(ReorderRealSchur(f, select), 0);
+    ASSERT_EQ(lapack::ReorderRealSchur(f, select), 0);
     const std::string what = "n = " + std::to_string(k.A.rows()) + " reordered";
     ExpectCanonical(f, k.A, what.c_str());
     for (int i = 0; i < static_cast<int>(k.A.rows()); ++i)

@@ -1,6 +1,5 @@
 #include "galata/robustness/frequency_evaluator.hpp"
 
-#include <lapacke.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -10,7 +9,7 @@
 #include <string>
 
 #include "checks.hpp"
-#include "lapack_eigen.hpp"
+#include "galata/lapack/lapack.hpp"
 
 namespace galata::robustness {
 
@@ -204,14 +203,11 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& system, bool balance) {
   if (is_discrete()) a -= Eigen::MatrixXd::Identity(n, n);
   if (n > 0 && balance) {
     // Diagonal scaling only (job 'S'): a similarity that is exact in floating point.
-    std::vector<double> scale(static_cast<std::size_t>(n));
-    lapack_int ilo = 0, ihi = 0;
-    const lapack_int info =
-        LAPACKE_dgebal(LAPACK_COL_MAJOR, 'S', n, a.data(), n, &ilo, &ihi, scale.data());
-    if (info != 0) throw std::runtime_error("FrequencyEvaluator: DGEBAL failed");
+    const Eigen::VectorXd scale = lapack::BalanceByScaling(a);
+    if (scale.size() != n) throw std::runtime_error("FrequencyEvaluator: DGEBAL failed");
     for (int i = 0; i < n; ++i) {
-      b.row(i) /= scale[static_cast<std::size_t>(i)];
-      c.col(i) *= scale[static_cast<std::size_t>(i)];
+      b.row(i) /= scale(i);
+      c.col(i) *= scale(i);
     }
   }
   if (n > 0 && !is_discrete()) {

@@ -9,7 +9,7 @@
 
 #include "checks.hpp"
 #include "galata/robustness/frequency_response.hpp"
-#include "lapack_eigen.hpp"
+#include "galata/lapack/lapack.hpp"
 
 namespace galata::robustness {
 
@@ -112,7 +112,7 @@ FrequencyGrid MakeFrequencyGrid(const std::vector<std::complex<double>>& poles,
 
 FrequencyGrid MakeFrequencyGrid(const StateSpace& system, const FrequencyGridOptions& options) {
   detail::ValidateSystem(system, "MakeFrequencyGrid");
-  const detail::Eigenvalues e = detail::GeneralEigenvalues(system.A);
+  const lapack::Spectrum e = lapack::GeneralEigenvalues(system.A);
   const double nyquist = system.is_discrete() ? std::acos(-1.0) / system.sample_time_s
                                               : std::numeric_limits<double>::infinity();
   return MakeFrequencyGrid(ContinuousEquivalentPoles(e.values, system.sample_time_s), nyquist,

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "lapack_eigen.hpp"
+#include "galata/lapack/lapack.hpp"
 
 namespace galata::robustness {
 
@@ -78,7 +78,7 @@ struct Roots {
 // Finite generalised eigenvalues of (m, n), handed to `accept`.
 template <typename Accept>
 bool ForEachPencilRoot(const Eigen::MatrixXd& m, const Eigen::MatrixXd& n, Accept accept) {
-  const detail::GeneralizedEigenvalues e = detail::PencilEigenvalues(m, n);
+  const lapack::PencilSpectrum e = lapack::PencilEigenvalues(m, n);
   if (!e.ok) return false;
   const double scale = std::max({MatrixScale(m), MatrixScale(n), 1.0});
   for (Eigen::Index i = 0; i < e.alpha.size(); ++i) {
@@ -123,7 +123,7 @@ Roots SquaredLevelContinuous(const FrequencyEvaluator& g, double gamma) {
   Roots r;
   if (std::abs(cy.df) >= kDirectFeedthrough) {
     const Eigen::MatrixXd m = m0 - cy.bh * chat / cy.df;
-    const detail::Eigenvalues e = detail::GeneralEigenvalues(m);
+    const lapack::Spectrum e = lapack::GeneralEigenvalues(m);
     r.method = "cayley_squared_eig";
     r.size = n;
     r.ok = e.ok;

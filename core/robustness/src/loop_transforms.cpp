@@ -6,7 +6,6 @@
 #include <string>
 
 #include "checks.hpp"
-#include "lapack_eigen.hpp"
 
 namespace galata::robustness {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "lapack_eigen.hpp"
+#include "eigenvalue_bounds.hpp"
 
 namespace galata::robustness {
 

@@ -1,81 +1,28 @@
-#include "lapack.hpp"
-
+// Schur forms, their reordering and the condition numbers of their eigenvalues.
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <cstdlib>
-#include <cstring>
 #include <limits>
-#include <memory>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
-#include <lapacke.h>
 
-namespace galata::riccati::detail {
+#include "buffers.hpp"
+#include "galata/lapack/lapack.hpp"
+
+namespace galata::lapack {
+
+using detail::Aligned;
+using detail::Copy;
+using detail::Doubles;
+using detail::Int;
+using detail::Logicals;
+using detail::Store;
+using detail::ToMatrix;
+using detail::ToVector;
+using detail::Workspace;
 
 namespace {
-
-lapack_int Int(Eigen::Index i) { return static_cast<lapack_int>(i); }
-
-// Every array handed to LAPACK lives in a 64-byte-aligned buffer. The ATLAS build of LAPACK
-// picks kernels by the alignment of its arguments, and different kernels round differently:
-// with Eigen's 16-byte-aligned heap storage the same input gave different Schur forms
-// depending on where the allocator happened to place it (measured on CAREX 4.4), which would
-// break bit-identical results. Copies are O(n^2) against the O(n^3) of the routines.
-template <typename T>
-class Aligned {
- public:
-  explicit Aligned(std::size_t count) : count_(std::max<std::size_t>(count, 1)) {
-    const std::size_t bytes = (count_ * sizeof(T) + 63) / 64 * 64;
-    data_.reset(static_cast<T*>(std::aligned_alloc(64, bytes)));
-    if (!data_) throw std::bad_alloc();
-    std::memset(static_cast<void*>(data_.get()), 0, bytes);
-  }
-  T* get() { return data_.get(); }
-  const T* get() const { return data_.get(); }
-  T& operator[](std::size_t i) { return data_.get()[i]; }
-  const T& operator[](std::size_t i) const { return data_.get()[i]; }
-  std::size_t size() const { return count_; }
-
- private:
-  struct Free {
-    void operator()(T* p) const { std::free(p); }
-  };
-  std::size_t count_;
-  std::unique_ptr<T, Free> data_;
-};
-
-using Doubles = Aligned<double>;
-
-Doubles Copy(const Eigen::MatrixXd& M) {
-  Doubles out(static_cast<std::size_t>(M.size()));
-  if (M.size() > 0) std::memcpy(out.get(), M.data(), sizeof(double) * static_cast<std::size_t>(M.size()));
-  return out;
-}
-
-Eigen::MatrixXd ToMatrix(const Doubles& d, Eigen::Index rows, Eigen::Index cols) {
-  Eigen::MatrixXd M(rows, cols);
-  if (M.size() > 0) std::memcpy(M.data(), d.get(), sizeof(double) * static_cast<std::size_t>(M.size()));
-  return M;
-}
-
-Eigen::VectorXd ToVector(const Doubles& d, Eigen::Index n) { return ToMatrix(d, n, 1); }
-
-template <typename Derived>
-void Store(const Doubles& d, Eigen::PlainObjectBase<Derived>& M) {
-  if (M.size() > 0) std::memcpy(M.data(), d.get(), sizeof(double) * static_cast<std::size_t>(M.size()));
-}
-
-Aligned<lapack_logical> Logicals(const std::vector<int>& select) {
-  Aligned<lapack_logical> out(select.size());
-  for (std::size_t i = 0; i < select.size(); ++i) out[i] = select[i] ? 1 : 0;
-  return out;
-}
-
-// The optimal workspace from a query (LWORK = -1) answer.
-std::size_t Workspace(double query, std::size_t minimum) {
-  return std::max<std::size_t>(static_cast<std::size_t>(query) + 1, minimum);
-}
 
 // Condition numbers come out packed in the order of the selected eigenvalues, a complex pair
 // taking two consecutive slots with the same value.
@@ -324,80 +271,6 @@ std::vector<double> EigenvalueConditions(const GeneralizedSchur& f,
   return Unpack(sel, f.alphai, cond, umm);
 }
 
-Eigen::VectorXcd Eigenvalues(const Eigen::MatrixXd& A, int& info) {
-  RealSchur f = ComputeRealSchur(A, false);
-  info = f.info;
-  Eigen::VectorXcd out(A.rows());
-  for (Eigen::Index i = 0; i < A.rows(); ++i) out(i) = {f.wr(i), f.wi(i)};
-  return out;
-}
-
-Eigen::VectorXcd GeneralizedEigenvalues(const Eigen::MatrixXd& A, const Eigen::MatrixXd& E,
-                                        int& info) {
-  const lapack_int n = Int(A.rows()), ld = std::max(1, n);
-  const std::size_t un = static_cast<std::size_t>(n);
-  Doubles a = Copy(A), e = Copy(E), ar(un), ai(un), be(un), dummy(1);
-  double query = 0.0;
-  info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', n, a.get(), ld, e.get(), ld, ar.get(),
-                            ai.get(), be.get(), dummy.get(), 1, dummy.get(), 1, &query, -1);
-  Eigen::VectorXcd out(n);
-  if (info != 0) return out;
-  Doubles work(Workspace(query, 8 * un + 16));
-  info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', n, a.get(), ld, e.get(), ld, ar.get(),
-                            ai.get(), be.get(), dummy.get(), 1, dummy.get(), 1, work.get(),
-                            static_cast<lapack_int>(work.size()));
-  const double inf = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < un; ++i)
-    out(static_cast<Eigen::Index>(i)) =
-        be[i] != 0.0 ? std::complex<double>(ar[i] / be[i], ai[i] / be[i])
-                     : std::complex<double>(inf, 0.0);
-  return out;
-}
-
-int ApplyQlTranspose(const Eigen::MatrixXd& C, std::vector<Eigen::MatrixXd*> targets) {
-  const lapack_int rows = Int(C.rows()), cols = Int(C.cols());
-  if (cols == 0) return 0;
-  Doubles ql = Copy(C), tau(static_cast<std::size_t>(std::min(rows, cols)));
-  double query = 0.0;
-  lapack_int info = LAPACKE_dgeqlf_work(LAPACK_COL_MAJOR, rows, cols, ql.get(), rows, tau.get(),
-                                        &query, -1);
-  if (info != 0) return info;
-  Doubles work(Workspace(query, static_cast<std::size_t>(cols) + 1));
-  info = LAPACKE_dgeqlf_work(LAPACK_COL_MAJOR, rows, cols, ql.get(), rows, tau.get(), work.get(),
-                             static_cast<lapack_int>(work.size()));
-  if (info != 0) return info;
-  for (Eigen::MatrixXd* t : targets) {
-    Doubles c = Copy(*t);
-    const lapack_int nc = Int(t->cols());
-    info = LAPACKE_dormql_work(LAPACK_COL_MAJOR, 'L', 'T', rows, nc, cols, ql.get(), rows,
-                               tau.get(), c.get(), rows, &query, -1);
-    if (info != 0) return info;
-    Doubles w(Workspace(query, static_cast<std::size_t>(nc) + 1));
-    info = LAPACKE_dormql_work(LAPACK_COL_MAJOR, 'L', 'T', rows, nc, cols, ql.get(), rows,
-                               tau.get(), c.get(), rows, w.get(), static_cast<lapack_int>(w.size()));
-    if (info != 0) return info;
-    Store(c, *t);
-  }
-  return 0;
-}
-
-double ReciprocalCondition(const Eigen::MatrixXd& M) {
-  const lapack_int n = Int(M.rows());
-  if (n == 0) return 1.0;
-  if (!M.allFinite()) return 0.0;
-  const double anorm = M.cwiseAbs().colwise().sum().maxCoeff();
-  if (anorm == 0.0) return 0.0;
-  const std::size_t un = static_cast<std::size_t>(n);
-  Doubles lu = Copy(M), work(4 * un + 4);
-  Aligned<lapack_int> ipiv(un), iwork(un + 1);
-  if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n, n, lu.get(), n, ipiv.get()) != 0) return 0.0;
-  double rcond = 0.0;
-  if (LAPACKE_dgecon_work(LAPACK_COL_MAJOR, '1', n, lu.get(), n, anorm, &rcond, work.get(),
-                          iwork.get()) != 0)
-    return 0.0;
-  return rcond;
-}
-
 std::vector<int> DiagonalBlockStarts(const Eigen::MatrixXd& T) {
   std::vector<int> starts;
   const int n = static_cast<int>(T.rows());
@@ -408,4 +281,4 @@ std::vector<int> DiagonalBlockStarts(const Eigen::MatrixXd& T) {
   return starts;
 }
 
-}  // namespace galata::riccati::detail
+}  // namespace galata::lapack
