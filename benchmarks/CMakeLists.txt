@@ -1,4 +1,5 @@
 # Speed and memory targets live here (Google Benchmark), never in timed unit tests.
+add_subdirectory(support)
 add_subdirectory(trim)
 add_subdirectory(robustness)
 add_subdirectory(riccati)

@@ -7,7 +7,8 @@ function(galata_add_test)
     set(ARG_TIMEOUT 600)
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
-  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} galata::testing GTest::gtest GTest::gmock)
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} galata::testing GTest::gtest GTest::gmock
+    galata::floating_point)
   gtest_discover_tests(${ARG_NAME}
     PROPERTIES LABELS "${ARG_LABEL}" TIMEOUT ${ARG_TIMEOUT}
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"

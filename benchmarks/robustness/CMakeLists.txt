@@ -2,4 +2,4 @@
 # margins and the design-route peak search (targets in the source file's header).
 add_executable(galata_robustness_benchmarks robustness_benchmarks.cpp)
 target_link_libraries(galata_robustness_benchmarks PRIVATE
-  galata::analyses benchmark::benchmark galata::options)
+  galata::analyses galata_benchmark_main galata::options)

@@ -6,7 +6,6 @@
 //   2000-point frequency response of a 200-state SISO system: < 100 ms
 #include <benchmark/benchmark.h>
 
-#include "galata/core/linear_algebra_provider.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -156,13 +155,3 @@ void BM_DesignRoutePeakSearch(benchmark::State& state) {
 BENCHMARK(BM_DesignRoutePeakSearch)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-// The provider every figure above was measured on, in the console header and the JSON context.
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("lapack_blas", galata::CurrentLinearAlgebraProvider().name);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

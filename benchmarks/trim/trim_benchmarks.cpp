@@ -10,7 +10,6 @@
 //                                  hook (0) or by MUMPS (1), ADR 0009
 #include <benchmark/benchmark.h>
 
-#include "galata/core/linear_algebra_provider.hpp"
 
 #include <random>
 
@@ -197,13 +196,3 @@ BENCHMARK(BM_TrimIpoptJacobian)
 
 }  // namespace
 }  // namespace galata
-
-// The provider every figure above was measured on, in the console header and the JSON context.
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("lapack_blas", galata::CurrentLinearAlgebraProvider().name);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -49,31 +49,6 @@ int ComputationFailed(const std::string& reason) {
   return kExitComputationFailure;
 }
 
-std::string CsvRow(const std::vector<std::string>& fields) {
-  std::string row;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string& f = fields[i];
-    if (i) row += ',';
-    if (f.find_first_of(",\"\r\n") == std::string::npos) {
-      row += f;
-      continue;
-    }
-    row += '"';
-    for (char ch : f) row += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-    row += '"';
-  }
-  return row + "\n";
-}
-
-std::string CsvNum(double v) { return std::isnan(v) ? std::string() : Num(v, 17); }
-std::string CsvBool(bool b) { return b ? "true" : "false"; }
-
-std::string JoinNotes(const std::vector<std::string>& notes) {
-  std::string out;
-  for (const auto& n : notes) out += (out.empty() ? "" : " | ") + n;
-  return out;
-}
-
 void RequireWritableOutput(const std::string& option, const std::string& path,
                            const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
@@ -133,20 +108,6 @@ int Run(CLI::App& app, int argc, char** argv, const std::vector<Command>& comman
   } catch (const std::exception& e) {
     return fail(e.what(), kExitComputationFailure);
   }
-}
-
-void PrintKeyValues(std::ostream& os, const std::vector<std::pair<std::string, std::string>>& rows) {
-  std::size_t width = 0;
-  for (const auto& r : rows) width = std::max(width, r.first.size());
-  for (const auto& [k, v] : rows) os << k << std::string(width + 2 - k.size(), ' ') << v << "\n";
-}
-
-std::string Num(double v, int significant) {
-  if (std::isnan(v)) return "n/a";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
-  return buf;
 }
 
 reporting::JsonOptions JsonWriting() { return {.include_timing = !Globals().omit_timing}; }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "galata/reporting/json.hpp"
+#include "galata/reporting/text.hpp"
 
 namespace galata::cli {
 
@@ -56,21 +57,16 @@ struct Command {
 // a closed stdout) exits 1 with the reason.
 int Run(CLI::App& app, int argc, char** argv, const std::vector<Command>& commands);
 
-// Table printing: two columns, left-aligned names.
-void PrintKeyValues(std::ostream& os, const std::vector<std::pair<std::string, std::string>>& rows);
-// A number for a table: its significant digits, "inf", or "n/a" for a value not computed.
-std::string Num(double v, int significant = 10);
+// Tables and CSV: the reporting library's writers.
+using reporting::CsvBool;
+using reporting::CsvNum;
+using reporting::CsvRow;
+using reporting::JoinNotes;
 using reporting::JsonNumber;
+using reporting::Num;
+using reporting::PrintKeyValues;
 // The JSON writers' options under the global flags (--omit-timing).
 reporting::JsonOptions JsonWriting();
-
-// CSV (RFC 4180): one row, quoting a field that holds a comma, a quote or a line break;
-// numbers at 17 digits, empty for a value not computed.
-std::string CsvRow(const std::vector<std::string>& fields);
-std::string CsvNum(double v);
-std::string CsvBool(bool b);
-// Notes joined into one field.
-std::string JoinNotes(const std::vector<std::string>& notes);
 
 // Refuses to write onto an input file and checks that `path` can be created, before any work:
 // both are usage errors naming the option.

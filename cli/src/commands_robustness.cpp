@@ -60,35 +60,10 @@ std::string Name(const std::vector<std::string>& names, int i, const char* prefi
   return i < static_cast<int>(names.size()) ? names[i] : std::string(prefix) + std::to_string(i + 1);
 }
 
-// A frequency for a table: "inf (w -> inf)" for a crossover or peak approached at infinity.
-std::string Freq(double w, int significant) {
-  return std::isinf(w) ? std::string("inf (w -> inf)") : Num(w, significant);
-}
-
-// The closed loop's stability as the tables print it.
-std::string ClosedLoop(StabilityVerdict v, AnalysisStatus status = AnalysisStatus::kConverged) {
-  if (status == AnalysisStatus::kIllPosed) return "not well posed (1 + D singular)";
-  switch (v) {
-    case StabilityVerdict::kStable:
-      return "stable";
-    case StabilityVerdict::kUnstable:
-      return "UNSTABLE";
-    case StabilityVerdict::kOnBoundary:
-      return "NOT asymptotically stable (a pole on the boundary)";
-    case StabilityVerdict::kNotCertified:
-      break;
-  }
-  return "stability NOT CERTIFIED";
-}
-
-// A complex number for a table, without NaN: n/a when not computed, inf for an infinite gain.
-std::string ComplexText(std::complex<double> z, int significant) {
-  if (std::isnan(z.real()) || std::isnan(z.imag())) return "n/a";
-  if (std::isinf(z.real()) || std::isinf(z.imag())) return "inf";
-  return Num(z.real(), significant) + (z.imag() < 0 ? " - " : " + ") + Num(std::abs(z.imag()), significant) + "j";
-}
-
-std::string Db(double v) { return std::isfinite(v) ? Num(20.0 * std::log10(v), 5) + " dB" : "inf"; }
+using reporting::ClosedLoop;
+using reporting::ComplexText;
+using reporting::Db;
+using reporting::Freq;
 
 Command AttachFreqresp(CLI::App& parent) {
   auto* app = parent.add_subcommand("freqresp", "Frequency response G(jw) by one Hessenberg reduction (Laub 1981)");
@@ -164,40 +139,9 @@ Command AttachMargins(CLI::App& parent) {
               const nlohmann::json j = reporting::ToJson(r);
               out << reporting::Document(j) << "\n";
             } else if (f == Format::kCsv) {
-              // One row per margin, each with the status and the evidence; one row "none" when
-              // there is no crossover at all, so that the status is never lost.
-              out << CsvRow({"status", "closed_loop_stability", "kind", "value", "value_db", "frequency_rad_s",
-                             "delay_margin_s", "method", "notes"});
-              const std::string status = ToString(r.status), cl = reporting::StabilityField(r.status, r.closed_loop_stability),
-                                notes = JoinNotes(r.notes);
-              for (const auto& g : r.gain_margins)
-                out << CsvRow({status, cl, std::string("gain_") + ToString(g.kind), CsvNum(g.value), CsvNum(g.value_db),
-                               CsvNum(g.frequency_rad_s), "", r.method, notes});
-              for (const auto& p : r.phase_margins)
-                out << CsvRow({status, cl, "phase_deg", CsvNum(p.value_deg), "", CsvNum(p.frequency_rad_s),
-                               CsvNum(p.delay_margin_s), r.method, notes});
-              if (std::isfinite(r.delay_margin_s) && std::isinf(r.delay_margin_frequency_rad_s) && r.phase_margins.empty())
-                out << CsvRow({status, cl, "delay_s", CsvNum(r.delay_margin_s), "", CsvNum(r.delay_margin_frequency_rad_s),
-                               CsvNum(r.delay_margin_s), r.method, notes});
-              if (r.gain_margins.empty() && r.phase_margins.empty() && !std::isfinite(r.delay_margin_s))
-                out << CsvRow({status, cl, "none", "", "", "", "", r.method, notes});
+              reporting::WriteCsv(out, r);
             } else {
-              out << "status " << ToString(r.status) << "; closed loop " << ClosedLoop(r.closed_loop_stability, r.status) << "\n";
-              out << "gain margins (every phase crossover):\n";
-              if (r.gain_margins.empty()) out << "  none: no phase crossover, the gain margin is infinite\n";
-              for (const auto& g : r.gain_margins)
-                out << "  " << ToString(g.kind) << "  " << Num(g.value, 8) << " (" << Num(g.value_db, 6) << " dB) at "
-                    << Freq(g.frequency_rad_s, 8) << " rad/s\n";
-              out << "phase margins (every gain crossover):\n";
-              if (r.phase_margins.empty()) out << "  none: no gain crossover, the phase margin is infinite\n";
-              for (const auto& p : r.phase_margins)
-                out << "  " << Num(p.value_deg, 8) << " deg at " << Freq(p.frequency_rad_s, 8) << " rad/s, delay margin "
-                    << Num(p.delay_margin_s, 8) << " s\n";
-              out << "governing: gain margin " << Num(r.gain_margin, 8) << " (" << Db(r.gain_margin) << "), phase margin "
-                  << Num(r.phase_margin_deg, 8) << " deg, delay margin " << Num(r.delay_margin_s, 8) << " s\n";
-              out << "method: " << (r.method.empty() ? "none (the loop was refused before any crossover was sought)" : r.method)
-                  << "\n";
-              for (const auto& n : r.notes) out << "note: " << n << "\n";
+              reporting::WriteTable(out, r);
             }
             return r.ok() ? kExitSuccess
                                        : ComputationFailed("margins: " + std::string(ToString(r.status)) + ": " + JoinNotes(r.notes));
@@ -234,16 +178,9 @@ Command AttachDiskmargin(CLI::App& parent) {
             const int code = failures.empty() ? kExitSuccess : ComputationFailed("diskmargin: " + failures);
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {  // one row per loop (one row for a SISO loop)
-              out << CsvRow({"loop", "status", "skew", "alpha", "gain_min", "gain_max", "phase_margin_deg", "frequency_rad_s",
-                             "perturbation_re", "perturbation_im", "closed_loop_stable", "closed_loop_stability", "method",
-                             "exact", "note"});
-              for (std::size_t k = 0; k < results.size(); ++k) {
-                const auto& d = results[k];
-                out << CsvRow({Name(s.inputs, static_cast<int>(k), "u"), ToString(d.status), CsvNum(d.skew), CsvNum(d.alpha),
-                               CsvNum(d.gain_min), CsvNum(d.gain_max), CsvNum(d.phase_margin_deg), CsvNum(d.frequency_rad_s),
-                               CsvNum(d.f0.real()), CsvNum(d.f0.imag()), CsvBool(d.closed_loop_stable),
-                               reporting::StabilityField(d.status, d.closed_loop_stability), d.norm.method, CsvBool(d.norm.is_exact), d.message});
-              }
+              out << CsvRow(reporting::DiskMarginCsvHeader());
+              for (std::size_t k = 0; k < results.size(); ++k)
+                out << CsvRow(reporting::CsvFields(results[k], Name(s.inputs, static_cast<int>(k), "u")));
               return code;
             }
             if (f == Format::kJson) {
@@ -265,19 +202,7 @@ Command AttachDiskmargin(CLI::App& parent) {
             for (std::size_t k = 0; k < results.size(); ++k) {
               const auto& d = results[k];
               if (results.size() > 1) out << "loop " << Name(s.inputs, static_cast<int>(k), "u") << " (others closed)\n";
-              std::vector<std::pair<std::string, std::string>> rows = {
-                  {"status", ToString(d.status)},
-                  {"closed loop", ClosedLoop(d.closed_loop_stability, d.status)},
-                  {"skew", Num(d.skew, 6)},
-                  {"alpha (disk size)", Num(d.alpha, 8)},
-                  {"gain range", "[" + Num(d.gain_min, 8) + ", " + Num(d.gain_max, 8) + "]"},
-                  {"phase margin", "+/- " + Num(d.phase_margin_deg, 8) + " deg"},
-                  {"critical frequency", Freq(d.frequency_rad_s, 8) + " rad/s"},
-                  {"perturbation f0", ComplexText(d.f0, 8)},
-                  {"evidence", d.norm.method.empty() ? std::string("none")
-                                                     : d.norm.method + (d.norm.is_exact ? " (exact)" : " (bound)")}};
-              if (!d.message.empty()) rows.push_back({"note", d.message});
-              PrintKeyValues(out, rows);
+              PrintKeyValues(out, reporting::TableRows(d));
             }
             return code;
           }};
@@ -303,13 +228,8 @@ Command AttachHinfnorm(CLI::App& parent) {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const Format f = ParseFormat(*format);
             if (f == Format::kCsv) {
-              std::vector<std::string> header = {"status", "norm", "frequency_rad_s", "lower_bound", "upper_bound", "is_exact",
-                                                 "method", "relative_tolerance", "iterations", "evaluations",
-                                                 "band_low_rad_s", "band_high_rad_s", "note"};
-              std::vector<std::string> row = {ToString(r.status), CsvNum(r.norm), CsvNum(r.frequency_rad_s), CsvNum(r.lower_bound),
-                                              CsvNum(r.upper_bound), CsvBool(r.is_exact), r.method, CsvNum(r.tolerance),
-                                              std::to_string(r.iterations), std::to_string(r.evaluations),
-                                              CsvNum(r.band_low_rad_s), CsvNum(r.band_high_rad_s), r.message};
+              std::vector<std::string> header = reporting::HinfNormCsvHeader();
+              std::vector<std::string> row = reporting::CsvFields(r);
               if (!Globals().omit_timing) {
                 header.push_back("wall_time_s");
                 row.push_back(CsvNum(seconds));
@@ -320,18 +240,7 @@ Command AttachHinfnorm(CLI::App& parent) {
               if (!Globals().omit_timing) j["wall_time_s"] = seconds;
               out << reporting::Document(j) << "\n";
             } else {
-              std::vector<std::pair<std::string, std::string>> rows = {
-                  {"status", ToString(r.status)},
-                  {"norm", Num(r.norm, 15) + " (" + Db(r.norm) + ")"},
-                  {"at", Freq(r.frequency_rad_s, 10) + " rad/s"},
-                  {"bracket", "[" + Num(r.lower_bound, 15) + ", " + Num(r.upper_bound, 15) + "]"},
-                  {"exact", r.is_exact ? "yes: a certified bracket of relative width " + Num(r.tolerance, 3)
-                                       : std::string("no: bounds only")},
-                  {"method", r.method},
-                  {"iterations", std::to_string(r.iterations)}};
-              if (!Globals().omit_timing) rows.push_back({"wall time", Num(seconds * 1e3, 3) + " ms"});
-              if (!r.message.empty()) rows.push_back({"note", r.message});
-              PrintKeyValues(out, rows);
+              PrintKeyValues(out, reporting::TableRows(r, Globals().omit_timing ? nullptr : &seconds));
             }
             return r.ok() ? kExitSuccess
                                        : ComputationFailed("hinfnorm: " + std::string(ToString(r.status)) + ": " + r.message);
