@@ -3,7 +3,7 @@ add_executable(nt33a_trim_and_linearise nt33a-trim-and-linearise/main.cpp)
 target_link_libraries(nt33a_trim_and_linearise PRIVATE galata::analyses galata::options)
 
 add_executable(nt33a_bank_loop_margins nt33a-bank-loop-margins/main.cpp)
-target_link_libraries(nt33a_bank_loop_margins PRIVATE galata::analyses galata::options)
+target_link_libraries(nt33a_bank_loop_margins PRIVATE galata::analyses galata::reporting galata::options)
 add_executable(nt33a_lateral_mimo nt33a-lateral-mimo/main.cpp)
 target_link_libraries(nt33a_lateral_mimo PRIVATE galata::analyses galata::options)
 

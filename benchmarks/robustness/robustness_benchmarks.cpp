@@ -112,7 +112,8 @@ void BM_HinfNorm(benchmark::State& state) {
   rb::HinfNormResult r;
   for (auto _ : state) benchmark::DoNotOptimize(r = rb::HinfNorm(g));
   state.counters["level_set_steps"] = r.iterations;
-  state.counters["converged"] = r.status == rb::AnalysisStatus::kConverged;
+  state.counters["converged"] = r.ok();
+  state.SetLabel(std::string(rb::ToString(r.status)) + (r.message.empty() ? "" : ": " + r.message));
 }
 BENCHMARK(BM_HinfNorm)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
 
@@ -121,7 +122,8 @@ void BM_HinfNormModal(benchmark::State& state) {
   rb::HinfNormResult r;
   for (auto _ : state) benchmark::DoNotOptimize(r = rb::HinfNorm(g));
   state.counters["level_set_steps"] = r.iterations;
-  state.counters["converged"] = r.status == rb::AnalysisStatus::kConverged;
+  state.counters["converged"] = r.ok();
+  state.SetLabel(std::string(rb::ToString(r.status)) + (r.message.empty() ? "" : ": " + r.message));
 }
 BENCHMARK(BM_HinfNormModal)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
 

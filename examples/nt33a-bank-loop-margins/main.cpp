@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include <iostream>
+
 #include "galata/analyses/flight_condition.hpp"
 #include "galata/models/model_file.hpp"
+#include "galata/reporting/text.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata;
@@ -31,14 +34,11 @@ int main(int argc, char** argv) {
 
   const robustness::MarginReport& m = *bank.margins;
   const robustness::DiskMarginResult& d = bank.disk_margins[0];
-  std::printf("closed loop stable: %s\n", m.closed_loop_stable ? "yes" : "no");
-  std::printf("phase crossovers: %zu -> gain margin %s\n", m.gain_margins.size(),
-              std::isinf(m.gain_margin) ? "infinite" : std::to_string(m.gain_margin).c_str());
-  for (const auto& p : m.phase_margins)
-    std::printf("phase margin %.4f deg at %.4f rad/s, delay margin %.4f s\n", p.value_deg, p.frequency_rad_s, p.delay_margin_s);
-  std::printf("disk margin alpha %.5f: gain may vary within [%.4f, %.4f] and phase by +/- %.3f deg, together, "
-              "critical at %.4f rad/s (%s)\n",
-              d.alpha, d.gain_min, d.gain_max, d.phase_margin_deg, d.frequency_rad_s, d.norm.is_exact ? "exact" : "bound");
+  std::cout << "margins of the bank loop:\n";
+  reporting::WriteTable(std::cout, m);
+  std::cout << "disk margin (gain and phase varied together):\n";
+  reporting::PrintKeyValues(std::cout, reporting::TableRows(d));
+  std::cout << std::flush;
   const bool claim = m.closed_loop_stable && std::isinf(m.gain_margin) && std::isfinite(d.alpha) && d.alpha < 2.0 &&
                      std::isfinite(d.gain_max);
   std::printf("%s\n", claim ? "infinite gain margin, finite disk margin: as claimed" : "CLAIM FAILED");
