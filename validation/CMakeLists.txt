@@ -30,7 +30,7 @@ galata_add_library(NAME galata_validation EXPORT_NAME validation HEADERS_BASE_DI
   src/riccati_by_optimisation.cpp
   src/cases_roadmap.cpp
   PUBLIC galata::analyses
-  PRIVATE galata::robustness galata::riccati galata::riccati_collections)
+  PRIVATE galata::robustness galata::riccati galata::riccati_collections galata::reporting)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,5 +1,6 @@
 #include "galata/analyses/flight_condition.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace galata {
@@ -18,6 +19,64 @@ PlantAxis ParsePlantAxis(const std::string& text) {
   if (text == "lateral") return PlantAxis::kLateral;
   if (text == "full") return PlantAxis::kFull;
   throw std::invalid_argument("unknown axis '" + text + "'; choose one of: longitudinal, lateral, full");
+}
+
+namespace {
+
+// d alpha / d(u, w) and d beta / d(u, v, w) at the body velocity (u, v, w).
+struct AirDataRows {
+  double alpha_u, alpha_w, beta_u, beta_v, beta_w;
+};
+AirDataRows AirDataDerivatives(const Linearization& lin) {
+  const double u = lin.x0(0), v = lin.x0(1), w = lin.x0(2);
+  const double uw2 = u * u + w * w, uw = std::sqrt(uw2), v2 = uw2 + v * v;
+  if (!(uw > 0.0)) throw std::invalid_argument("LoopPlant: alpha and beta are undefined at zero airspeed in the x-z plane");
+  return {-w / uw2, u / uw2, -u * v / (v2 * uw), uw / v2, -w * v / (v2 * uw)};
+}
+
+void AppendOutput(StateSpace& s, const std::string& name, const Eigen::RowVectorXd& row) {
+  s.C.conservativeResize(s.C.rows() + 1, Eigen::NoChange);
+  s.C.row(s.C.rows() - 1) = row;
+  s.D.conservativeResize(s.D.rows() + 1, Eigen::NoChange);
+  s.D.row(s.D.rows() - 1).setZero();
+  s.outputs.push_back(name);
+}
+
+}  // namespace
+
+StateSpace LoopPlant(const Linearization& lin, PlantAxis axis) {
+  const AirDataRows d = AirDataDerivatives(lin);
+  StateSpace s;
+  switch (axis) {
+    case PlantAxis::kLongitudinal: {  // [u w q theta]
+      s = LongitudinalSubsystem(lin);
+      Eigen::RowVectorXd alpha = Eigen::RowVectorXd::Zero(4);
+      alpha(0) = d.alpha_u;
+      alpha(1) = d.alpha_w;
+      AppendOutput(s, "alpha_rad", alpha);
+      break;
+    }
+    case PlantAxis::kLateral: {  // [v p r phi]
+      s = LateralSubsystem(lin);
+      Eigen::RowVectorXd beta = Eigen::RowVectorXd::Zero(4);
+      beta(0) = d.beta_v;
+      AppendOutput(s, "beta_rad", beta);
+      break;
+    }
+    case PlantAxis::kFull: {  // [u v w ...]
+      s = lin.AsStateSpace();
+      Eigen::RowVectorXd alpha = Eigen::RowVectorXd::Zero(s.num_states()), beta = alpha;
+      alpha(0) = d.alpha_u;
+      alpha(2) = d.alpha_w;
+      beta(0) = d.beta_u;
+      beta(1) = d.beta_v;
+      beta(2) = d.beta_w;
+      AppendOutput(s, "alpha_rad", alpha);
+      AppendOutput(s, "beta_rad", beta);
+      break;
+    }
+  }
+  return s;
 }
 
 const char* ToString(PointStatus status) {
@@ -83,12 +142,8 @@ FlightConditionAnalysis AnalyseFlightCondition(const AircraftModel& model, const
   r.lateral = LateralSubsystem(*r.linearization);
   r.longitudinal_modes = LongitudinalModes(r.longitudinal);
   r.lateral_modes = LateralModes(r.lateral);
-  for (const LoopDeclaration& d : options.loops) {
-    const StateSpace plant = d.axis == PlantAxis::kLongitudinal ? r.longitudinal
-                             : d.axis == PlantAxis::kLateral    ? r.lateral
-                                                                : r.linearization->AsStateSpace();
-    r.loops.push_back(AnalyseLoop(d, BuildLoop(plant, d.loop), options));
-  }
+  for (const LoopDeclaration& d : options.loops)
+    r.loops.push_back(AnalyseLoop(d, BuildLoop(LoopPlant(*r.linearization, d.axis), d.loop), options));
   r.status = PointStatus::kAnalysed;
   return r;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace galata {
 
@@ -44,6 +45,12 @@ StateSpace BuildLoop(const StateSpace& plant, const LoopSpec& spec) {
   if (!std::isfinite(spec.gain)) throw std::invalid_argument("BuildLoop: the gain of loop '" + spec.name + "' is not finite");
   const std::vector<int> in = Indices(plant.inputs, spec.inputs, true);
   const std::vector<int> out = Indices(plant.outputs, spec.outputs, false);
+  if (!spec.channel_gains.empty() && spec.channel_gains.size() != in.size())
+    throw std::invalid_argument("BuildLoop: loop '" + spec.name + "' has " + std::to_string(in.size()) +
+                                " inputs but " + std::to_string(spec.channel_gains.size()) + " channel gains");
+  for (double g : spec.channel_gains)
+    if (!std::isfinite(g))
+      throw std::invalid_argument("BuildLoop: a channel gain of loop '" + spec.name + "' is not finite");
   const double k = spec.feedback == FeedbackSign::kPositive ? -spec.gain : spec.gain;
   StateSpace r = plant;
   r.B.resize(plant.num_states(), static_cast<int>(in.size()));
@@ -62,6 +69,10 @@ StateSpace BuildLoop(const StateSpace& plant, const LoopSpec& spec) {
       r.D(static_cast<int>(i), static_cast<int>(j)) = k * plant.D(out[i], in[j]);
   }
   r.B *= k;
+  for (std::size_t j = 0; j < spec.channel_gains.size(); ++j) {
+    r.B.col(static_cast<int>(j)) *= spec.channel_gains[j];
+    r.D.col(static_cast<int>(j)) *= spec.channel_gains[j];
+  }
   r.Validate();
   return r;
 }

@@ -23,6 +23,33 @@ TrimProblem Level() {
 
 LoopDeclaration BankLoop() { return {{"bank", {"aileron_rad"}, {"phi_rad"}, 0.5, FeedbackSign::kNegative}, PlantAxis::kLateral}; }
 
+// The air-data outputs against their closed forms at the trim's body velocity (u, v, w):
+// alpha = atan2(w, u), beta = asin(v / V), differentiated by hand.
+TEST(PointPipeline, LoopPlantsAppendTheLinearisedAirDataAngles) {
+  const TrimResult t = Trim(Nt33a(), Level(), SolverId::kNewton);
+  ASSERT_TRUE(t.ok());
+  const Linearization lin = Linearize(Nt33a(), FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);
+  const double u = lin.x0(0), v = lin.x0(1), w = lin.x0(2), V2 = u * u + v * v + w * w;
+  const StateSpace lon = LoopPlant(lin, PlantAxis::kLongitudinal);
+  ASSERT_EQ(lon.outputs.back(), "alpha_rad");
+  EXPECT_DOUBLE_EQ(lon.C(4, 0), -w / (u * u + w * w));
+  EXPECT_DOUBLE_EQ(lon.C(4, 1), u / (u * u + w * w));
+  EXPECT_EQ(lon.C(4, 2), 0.0);
+  const StateSpace lat = LoopPlant(lin, PlantAxis::kLateral);
+  ASSERT_EQ(lat.outputs.back(), "beta_rad");
+  EXPECT_NEAR(lat.C(4, 0), 1.0 / std::sqrt(V2), 1e-15 / std::sqrt(V2));  // wings level, no sideslip
+  EXPECT_EQ(lat.C.rightCols(3).row(4).norm(), 0.0);
+  EXPECT_EQ(lat.C.topRows(4), Eigen::MatrixXd::Identity(4, 4));  // the states, as before
+  const StateSpace full = LoopPlant(lin, PlantAxis::kFull);
+  ASSERT_EQ(full.num_outputs(), 14);
+  EXPECT_EQ(full.outputs[12], "alpha_rad");
+  EXPECT_EQ(full.outputs[13], "beta_rad");
+  // d beta / du by a central difference of asin(v / V) in u.
+  const double h = 1e-4 * std::abs(u);
+  auto beta = [&](double uu) { return std::asin(v / std::sqrt(uu * uu + v * v + w * w)); };
+  EXPECT_NEAR(full.C(13, 0), (beta(u + h) - beta(u - h)) / (2.0 * h), 1e-12);
+}
+
 TEST(PointPipeline, EveryStepEqualsTheStepChainedByHand) {
   PointAnalysisOptions o;
   o.loops = {BankLoop()};

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace galata {
 namespace {
 
@@ -47,6 +49,21 @@ TEST(Loops, PositiveFeedbackAroundLIsNegativeFeedbackAroundMinusL) {
   EXPECT_EQ(p.B, -n.B);
   EXPECT_EQ(p.D, -n.D);
   EXPECT_EQ(p.C, n.C);
+}
+
+TEST(Loops, ChannelGainsScaleEachInputColumnWithTheLoopGain) {
+  LoopSpec spec{"", {"u2", "u1"}, {"y1", "y2"}, 2.0, FeedbackSign::kNegative};
+  spec.channel_gains = {3.0, -0.5};
+  const StateSpace l = BuildLoop(TwoByTwoPlant(), spec);
+  EXPECT_EQ(l.B(0, 0), 2.0 * 3.0 * 4.0);    // u2's column times 2 x 3
+  EXPECT_EQ(l.B(1, 1), 2.0 * -0.5 * 5.0);   // u1's column times 2 x -0.5
+  EXPECT_EQ(l.D(0, 0), 2.0 * 3.0 * 0.25);   // y1 <- u2
+  EXPECT_EQ(l.D(1, 1), 2.0 * -0.5 * 0.125); // y2 <- u1
+  EXPECT_EQ(l.C, TwoByTwoPlant().C);        // outputs are not scaled
+  spec.channel_gains = {1.0};
+  EXPECT_THROW(BuildLoop(TwoByTwoPlant(), spec), std::invalid_argument);  // one gain, two inputs
+  spec.channel_gains = {1.0, std::nan("")};
+  EXPECT_THROW(BuildLoop(TwoByTwoPlant(), spec), std::invalid_argument);
 }
 
 TEST(Loops, EmptyChannelListsMeanEveryChannel) {

@@ -207,7 +207,7 @@ Command AttachLinearize(CLI::App& parent) {
 StateSpace SelectChannels(const StateSpace& s, const std::vector<std::string>& inputs,
                           const std::vector<std::string>& outputs, double gain) {
   try {
-    return BuildLoop(s, {"", inputs, outputs, gain, FeedbackSign::kNegative});
+    return BuildLoop(s, {"", inputs, outputs, gain, FeedbackSign::kNegative, {}});
   } catch (const UnknownChannel& e) {
     throw UsageError(std::string(e.is_input() ? "--inputs" : "--outputs") + " '" + e.name() + "' is not one of: " + e.choices());
   }
@@ -278,7 +278,8 @@ Command AttachModes(CLI::App& parent) {
           }};
 }
 
-// "NAME:AXIS:INPUTS:OUTPUTS:GAIN[:FEEDBACK]", the lists comma-separated.
+// "NAME:AXIS:INPUTS:OUTPUTS:GAIN[:FEEDBACK]", the lists comma-separated; GAIN one number (the
+// loop gain) or one per input (each channel's own gain).
 LoopDeclaration ParseLoop(const std::string& text) {
   std::vector<std::string> f;
   std::size_t start = 0;
@@ -312,9 +313,20 @@ LoopDeclaration ParseLoop(const std::string& text) {
   }
   d.loop.inputs = list(f[2], "inputs");
   d.loop.outputs = list(f[3], "outputs");
-  char* end = nullptr;
-  d.loop.gain = std::strtod(f[4].c_str(), &end);
-  if (f[4].empty() || *end != '\0' || !std::isfinite(d.loop.gain)) fail("the gain '" + f[4] + "' is not a finite number");
+  std::vector<double> gains;
+  for (const std::string& g : list(f[4], "gains")) {
+    char* end = nullptr;
+    gains.push_back(std::strtod(g.c_str(), &end));
+    if (*end != '\0' || !std::isfinite(gains.back())) fail("the gain '" + g + "' is not a finite number");
+  }
+  if (gains.size() == 1) {
+    d.loop.gain = gains[0];
+  } else if (gains.size() == d.loop.inputs.size()) {
+    d.loop.channel_gains = gains;
+  } else {
+    fail(std::to_string(gains.size()) + " gains for " + std::to_string(d.loop.inputs.size()) +
+         " inputs: give one loop gain or one gain per input");
+  }
   if (f.size() == 6) {
     if (f[5] == "positive") d.loop.feedback = FeedbackSign::kPositive;
     else if (f[5] != "negative") fail("the feedback '" + f[5] + "' is neither negative nor positive");
@@ -341,8 +353,14 @@ void PrintPointTable(std::ostream& out, const AircraftModel& model, const Flight
     }
   for (const LoopAnalysis& a : r.loops) {
     const LoopSpec& l = a.declaration.loop;
+    std::string gain = Num(l.gain, 6);
+    if (!l.channel_gains.empty()) {
+      gain = "s";
+      for (std::size_t k = 0; k < l.channel_gains.size(); ++k) gain += (k ? ", " : " ") + Num(l.channel_gains[k], 6);
+    }
     out << "\nloop " << l.name << " (" << ToString(a.declaration.axis) << ", " << a.loop.num_outputs() << "x"
-        << a.loop.num_inputs() << ", gain " << Num(l.gain, 6) << ", " << ToString(l.feedback) << " feedback)\n";
+        << a.loop.num_inputs() << ", gain" << (l.channel_gains.empty() ? " " : "") << gain << ", " << ToString(l.feedback)
+        << " feedback)\n";
     std::vector<std::pair<std::string, std::string>> rows;
     if (a.margins) {
       const auto& m = *a.margins;
@@ -386,7 +404,8 @@ Command AttachAnalyse(CLI::App& parent) {
   AddFlightOptions(app, *o);
   app->add_option("--loop", *loops,
                   "A loop NAME:AXIS:INPUTS:OUTPUTS:GAIN[:negative|positive], AXIS longitudinal, lateral or full, lists "
-                  "comma-separated (repeatable)");
+                  "comma-separated, GAIN one loop gain or one per input; the outputs are the axis' states and "
+                  "alpha_rad / beta_rad (repeatable)");
   app->add_option("--linearization", *method, "Linearisation method")->check(CLI::IsMember({"fd", "autodiff"}))->capture_default_str();
   app->add_flag("--cross-check", *cross_check, "Also linearise the other way and compare");
   AddFormatOption(app, *format, {"table", "json"}, "table");

@@ -49,6 +49,19 @@ TEST(CliAnalyse, RefusesAMalformedLoopWithExitTwo) {
   ExpectUsageError(Galata() + " analyse --model " + Model() + " --loop bank:lateral:elevator_rad:phi_rad:1",
                    "input 'elevator_rad' is not one of: aileron_rad, rudder_rad");
   ExpectUsageError(Galata() + " analyse --model " + Model() + " --loop bank:lateral:aileron_rad,:phi_rad:1", "an empty name");
+  ExpectUsageError(Galata() + " analyse --model " + Model() + " --loop lat:lateral:aileron_rad,rudder_rad:phi_rad,beta_rad:1,2,3",
+                   "3 gains for 2 inputs");
+}
+
+// One gain per input, and the sideslip output the lateral plant adds to its states.
+TEST(CliAnalyse, ALoopTakesOneGainPerInputAndTheSideslipOutput) {
+  const Output o = RunCommand(Galata() + " analyse --model " + Model() +
+                              " --loop lat:lateral:aileron_rad,rudder_rad:phi_rad,beta_rad:0.5,2 --format json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto loop = nlohmann::json::parse(o.out).at("loops").at(0);
+  EXPECT_EQ(loop.at("outputs"), (std::vector<std::string>{"phi_rad", "beta_rad"}));
+  EXPECT_EQ(loop.at("channel_gains"), (std::vector<double>{0.5, 2.0}));
+  EXPECT_EQ(loop.at("disk_margins").size(), 2u);  // loop at a time
 }
 
 TEST(CliAnalyse, APointThatDoesNotTrimExitsOneWithTheReasonAndTheRecord) {

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   const AircraftModel model = LoadAircraftModel(argv[1]);
   const auto& fc = model.flight_condition;
   PointAnalysisOptions options;
-  options.loops = {{{"bank", {"aileron_rad"}, {"phi_rad"}, 0.5, FeedbackSign::kNegative}, PlantAxis::kLateral}};
+  options.loops = {{{"bank", {"aileron_rad"}, {"phi_rad"}, 0.5, FeedbackSign::kNegative, {}}, PlantAxis::kLateral}};
   const FlightConditionAnalysis point = AnalyseFlightCondition(
       model, TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s, 0.0), options);
   if (!point.ok()) {

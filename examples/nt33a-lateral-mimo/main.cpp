@@ -10,13 +10,11 @@
 
 #include <Eigen/SVD>
 
+#include "galata/analyses/flight_condition.hpp"
 #include "galata/models/model_file.hpp"
 #include "galata/robustness/disk_margin.hpp"
 #include "galata/robustness/frequency_response.hpp"
-#include "galata/robustness/sensitivity.hpp"
 #include "galata/robustness/singular_values.hpp"
-#include "galata/analyses/linearize.hpp"
-#include "galata/analyses/trim.hpp"
 
 int main(int argc, char** argv) {
   using namespace galata;
@@ -26,28 +24,24 @@ int main(int argc, char** argv) {
   }
   const AircraftModel model = LoadAircraftModel(argv[1]);
   const auto& fc = model.flight_condition;
-  const TrimResult t = Trim(model, TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s, 0.0), SolverId::kCeres);
-  if (!t.ok()) return 1;
-  const Linearization lin = Linearize(model, FlightStateAt(*t.point), FlightInputsAt(*t.point), LinearizationMethod::kAutodiff);
-  const StateSpace lateral = LateralSubsystem(lin);  // [v p r phi], [aileron rudder]
-  const double v0 = t.point->airspeed_m_s;
-  StateSpace loop;
-  loop.A = lateral.A;
-  loop.B = lateral.B;
-  loop.B.col(0) *= 0.5;  // aileron loop gain
-  loop.B.col(1) *= 2.0;  // rudder loop gain
-  loop.C = Eigen::MatrixXd::Zero(2, 4);
-  loop.C(0, 3) = 1.0;       // bank angle
-  loop.C(1, 0) = 1.0 / v0;  // sideslip = v / V at a symmetric trim
-  loop.D = Eigen::MatrixXd::Zero(2, 2);
-  loop.inputs = {"aileron_rad", "rudder_rad"};
-  loop.outputs = {"phi_rad", "beta_rad"};
+  // One point through the pipeline: trim (Ceres), autodiff linearisation, the 2x2 loop from
+  // [aileron rudder] to [bank angle, sideslip] with gains 0.5 and 2, and its M_S and M_T.
+  PointAnalysisOptions options;
+  LoopSpec lateral{"lateral", {"aileron_rad", "rudder_rad"}, {"phi_rad", "beta_rad"}, 1.0, FeedbackSign::kNegative, {0.5, 2.0}};
+  options.loops = {{lateral, PlantAxis::kLateral}};
+  const FlightConditionAnalysis point = AnalyseFlightCondition(
+      model, TrimProblem::Make(model, Manoeuvre::kStraight, fc.altitude_m, fc.airspeed_m_s, 0.0), options);
+  if (!point.ok() || !point.loops[0].sensitivity) {
+    std::fprintf(stderr, "%s\n", point.message.c_str());
+    return 1;
+  }
+  const StateSpace& loop = point.loops[0].loop;
 
   const auto sigma = robustness::SingularValues(loop, {0.01, 0.1, 1.0, 10.0});
   for (std::size_t k = 0; k < sigma.frequency_rad_s.size(); ++k)
     std::printf("principal gains at %6.2f rad/s: %.4g and %.4g (condition %.3g)\n", sigma.frequency_rad_s[k],
                 sigma.singular_values[k](0), sigma.singular_values[k](1), sigma.condition_number[k]);
-  const robustness::SensitivityReport s = robustness::SensitivityPeaks(loop);
+  const robustness::SensitivityReport& s = *point.loops[0].sensitivity;
   std::printf("closed loop stable: %s; M_S %.5f at %.4f rad/s, M_T %.5f at %.4f rad/s; SISO guaranteed margins: %s\n",
               s.closed_loop_stable ? "yes" : "no", s.ms, s.ms_frequency_rad_s, s.mt, s.mt_frequency_rad_s,
               s.guaranteed.available ? "given" : ("refused (" + s.guaranteed.reason + ")").c_str());

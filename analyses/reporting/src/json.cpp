@@ -241,6 +241,7 @@ nlohmann::json ToJson(const LoopAnalysis& a) {
   j["inputs"] = a.loop.inputs;
   j["outputs"] = a.loop.outputs;
   j["gain"] = l.gain;
+  if (!l.channel_gains.empty()) j["channel_gains"] = l.channel_gains;
   j["feedback"] = ToString(l.feedback);
   j["margins"] = a.margins ? ToJson(*a.margins) : nlohmann::json(nullptr);
   j["disk_margins"] = nlohmann::json::array();

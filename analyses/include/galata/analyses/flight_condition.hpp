@@ -25,6 +25,13 @@ const char* ToString(PlantAxis axis);
 // "longitudinal", "lateral" or "full"; throws std::invalid_argument naming the choices.
 PlantAxis ParsePlantAxis(const std::string& text);
 
+// The plant a loop of this axis is built on: the subsystem (or the full linearisation), its
+// states as outputs, then the air-data angles linearised at the trim point lin.x0 (relative to
+// the air: no wind), alpha_rad = atan2(w, u) for the longitudinal and full plants and beta_rad =
+// asin(v / V) for the lateral and full plants. The lateral plant's beta_rad keeps only the
+// v term, as the subsystem drops u and w (both terms vanish at zero sideslip).
+StateSpace LoopPlant(const Linearization& lin, PlantAxis axis);
+
 struct LoopDeclaration {
   LoopSpec loop;
   PlantAxis axis = PlantAxis::kLateral;

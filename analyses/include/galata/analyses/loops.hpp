@@ -19,6 +19,8 @@ struct LoopSpec {
   std::vector<std::string> outputs;  // plant outputs, in loop order; empty: all of them
   double gain = 1.0;
   FeedbackSign feedback = FeedbackSign::kNegative;
+  // Each input's own gain, in loop order, applied with `gain`; empty: 1 for every input.
+  std::vector<double> channel_gains;
 };
 
 // A channel name that the plant does not have.
@@ -34,9 +36,10 @@ class UnknownChannel : public std::invalid_argument {
   std::string name_, choices_;
 };
 
-// L = k C_o (sI - A)^-1 B_i + k D_oi with k = gain for negative feedback and -gain for
-// positive (u = +y around L is u = -y around -L). Throws UnknownChannel for a name the plant
-// lacks and std::invalid_argument for a non-finite gain or a malformed plant.
+// L = k C_o (sI - A)^-1 B_i K + k D_oi K with k = gain for negative feedback and -gain for
+// positive (u = +y around L is u = -y around -L), K = diag(channel_gains). Throws
+// UnknownChannel for a name the plant lacks and std::invalid_argument for a non-finite gain,
+// channel gains that are not one per input, or a malformed plant.
 StateSpace BuildLoop(const StateSpace& plant, const LoopSpec& spec);
 
 }  // namespace galata
