@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "galata/core/dual.hpp"
+
 namespace galata {
 
 const char* ToString(PlantAxis axis) {
@@ -23,15 +25,18 @@ PlantAxis ParsePlantAxis(const std::string& text) {
 
 namespace {
 
-// d alpha / d(u, w) and d beta / d(u, v, w) at the body velocity (u, v, w).
+// d alpha / d(u, w) and d beta / d(u, v, w) at the trim's body velocity, by differentiating the
+// model's own air-data definition with dual numbers.
 struct AirDataRows {
   double alpha_u, alpha_w, beta_u, beta_v, beta_w;
 };
 AirDataRows AirDataDerivatives(const Linearization& lin) {
-  const double u = lin.x0(0), v = lin.x0(1), w = lin.x0(2);
-  const double uw2 = u * u + w * w, uw = std::sqrt(uw2), v2 = uw2 + v * v;
-  if (!(uw > 0.0)) throw std::invalid_argument("LoopPlant: alpha and beta are undefined at zero airspeed in the x-z plane");
-  return {-w / uw2, u / uw2, -u * v / (v2 * uw), uw / v2, -w * v / (v2 * uw)};
+  using D = Dual<3>;
+  if (!(std::hypot(lin.x0(0), lin.x0(2)) > 0.0))
+    throw std::invalid_argument("LoopPlant: alpha and beta are undefined at zero airspeed in the x-z plane");
+  const Vector3<D> v_body(D(lin.x0(0), 0), D(lin.x0(1), 1), D(lin.x0(2), 2));
+  const AirDataAngles<D> a = AirAngles(v_body);
+  return {a.alpha_rad.v[0], a.alpha_rad.v[2], a.beta_rad.v[0], a.beta_rad.v[1], a.beta_rad.v[2]};
 }
 
 void AppendOutput(StateSpace& s, const std::string& name, const Eigen::RowVectorXd& row) {

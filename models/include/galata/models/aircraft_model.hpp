@@ -78,6 +78,25 @@ struct AeroState {
   Vector3<T> force_body_N, moment_body_N_m;  // aerodynamic + thrust, no gravity
 };
 
+// Airspeed, angle of attack atan2(w, u) and sideslip asin(v / V) of the body velocity relative
+// to the air (u, v, w): the one definition the aerodynamics and the loop plants' air-data
+// outputs share.
+template <typename T>
+struct AirDataAngles {
+  T airspeed_m_s, alpha_rad, beta_rad;
+};
+template <typename T>
+AirDataAngles<T> AirAngles(const Vector3<T>& v_body) {
+  using std::asin;
+  using std::atan2;
+  using std::sqrt;
+  AirDataAngles<T> a;
+  a.airspeed_m_s = sqrt(v_body.squaredNorm());
+  a.alpha_rad = atan2(v_body(2), v_body(0));
+  a.beta_rad = asin(v_body(1) / a.airspeed_m_s);
+  return a;
+}
+
 struct AircraftModel {
   std::string name;
   std::string source;
@@ -118,16 +137,15 @@ template <typename T>
 AeroState<T> AircraftModel::Aerodynamics(const Vector3<T>& v_body, const Vector3<T>& w_body,
                                          const T& altitude_m, const Controls<T>& u,
                                          const T& alpha_dot) const {
-  using std::asin;
-  using std::atan2;
   using std::cos;
   using std::sin;
   using std::sqrt;
   const auto& d = aero;
   AeroState<T> s;
-  s.airspeed_m_s = sqrt(v_body.squaredNorm());
-  s.alpha_rad = atan2(v_body(2), v_body(0));
-  s.beta_rad = asin(v_body(1) / s.airspeed_m_s);
+  const AirDataAngles<T> angles = AirAngles(v_body);
+  s.airspeed_m_s = angles.airspeed_m_s;
+  s.alpha_rad = angles.alpha_rad;
+  s.beta_rad = angles.beta_rad;
   const ussa1976::Properties<T> air = ussa1976::At(altitude_m);
   s.density_kg_m3 = air.density_kg_m3;
   s.dynamic_pressure_Pa = T(0.5) * air.density_kg_m3 * s.airspeed_m_s * s.airspeed_m_s;
