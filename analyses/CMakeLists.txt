@@ -13,7 +13,7 @@ galata_add_library(NAME galata_analyses EXPORT_NAME analyses HEADERS_BASE_DIR in
   src/sparse_systems.cpp
   src/sparse_cases.cpp
   PUBLIC galata::dispatch galata::robustness galata::sparse_lu
-  PRIVATE galata::lapack)
+  PRIVATE galata::lapack Threads::Threads)
 
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)

@@ -12,6 +12,7 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 find_package(pugixml 1.13 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_LIST_DIR}")
 find_package(KLU REQUIRED)  # cmake/FindKLU.cmake: SuiteSparse's sparse LU
+find_package(Threads REQUIRED)  # the sparse route's frequency workers (std::jthread)
 if(GALATA_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 #include <tuple>
 
 #include <Eigen/SparseCholesky>
@@ -245,9 +247,41 @@ std::pair<double, double> SparseFrequencyEvaluator::ModeRateEstimates() const {
   return {std::min(slowest, fastest), fastest};
 }
 
+namespace {
+
+// G at every frequency, the frequencies dealt round-robin to the workers. Each value depends on
+// its frequency alone (every worker refactors with the one fixed reference pivot order), so
+// the result is bit-identical for any number of workers.
+std::vector<SparseFrequencyEvaluator::Value> EvaluateAll(const SparseFrequencyEvaluator& ev,
+                                                         const std::vector<double>& w, int threads) {
+  for (double f : w) (void)ev.PointAt(f);  // a bad frequency throws before any worker starts
+  std::vector<SparseFrequencyEvaluator::Value> out(w.size());
+  const int available = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  const int workers = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(available, 1)), 1, std::max<std::size_t>(w.size(), 1)));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(workers));
+  auto work = [&](int t) {
+    try {
+      for (std::size_t k = static_cast<std::size_t>(t); k < w.size(); k += static_cast<std::size_t>(workers)) out[k] = ev.Evaluate(w[k]);
+    } catch (...) {
+      errors[static_cast<std::size_t>(t)] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work, t);
+    work(0);
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
+}  // namespace
+
 robustness::FrequencyResponseResult SparseFrequencyResponse(const SparseStateSpace& system,
-                                                            const std::vector<double>& w) {
+                                                            const std::vector<double>& w, int threads) {
   const SparseFrequencyEvaluator ev(system);
+  std::vector<SparseFrequencyEvaluator::Value> values = EvaluateAll(ev, w, threads);
   robustness::FrequencyResponseResult r;
   r.method = "sparse_lu/klu";
   r.num_states = ev.num_states();
@@ -257,9 +291,8 @@ robustness::FrequencyResponseResult SparseFrequencyResponse(const SparseStateSpa
   for (int i = 0; i < p; ++i)
     for (int j = 0; j < m; ++j) r.channels.push_back({i, j, {}, {}, {}});
   for (std::size_t k = 0; k < w.size(); ++k) {
-    const SparseFrequencyEvaluator::Value v = ev.Evaluate(w[k]);
-    if (v.pole) r.pole_hits.push_back(static_cast<int>(k));
-    r.response.push_back(v.g);
+    if (values[k].pole) r.pole_hits.push_back(static_cast<int>(k));
+    r.response.push_back(std::move(values[k].g));
   }
   for (auto& c : r.channels) {
     std::vector<double> principal;
@@ -279,13 +312,13 @@ robustness::FrequencyResponseResult SparseFrequencyResponse(const SparseStateSpa
   return r;
 }
 
-robustness::SigmaResponse SparseSingularValues(const SparseStateSpace& system, const std::vector<double>& w) {
+robustness::SigmaResponse SparseSingularValues(const SparseStateSpace& system, const std::vector<double>& w,
+                                               int threads) {
   const SparseFrequencyEvaluator ev(system);
   robustness::SigmaResponse r;
   r.frequency_rad_s = w;
   const int k = std::min(ev.num_inputs(), ev.num_outputs());
-  for (double f : w) {
-    const SparseFrequencyEvaluator::Value v = ev.Evaluate(f);
+  for (const SparseFrequencyEvaluator::Value& v : EvaluateAll(ev, w, threads)) {
     Eigen::VectorXd sv = Eigen::VectorXd::Constant(k, kInf);
     if (!v.pole) {
       const lapack::Svd svd = lapack::SingularValueDecomposition(v.g, false);

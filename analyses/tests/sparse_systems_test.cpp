@@ -74,6 +74,33 @@ TEST(SparseFrequencyResponse, HeatEquationAgainstItsModalClosedForm) {
   EXPECT_LT(RelativeDifference(r.response[0], sparse_cases::HeatEquationStaticGain(n, sites).cast<std::complex<double>>()), 1e-12);
 }
 
+// Every frequency is refactored with the one reference pivot order, so the split of the
+// frequencies among workers cannot change a bit.
+TEST(SparseFrequencyResponse, IsBitIdenticalWhateverTheNumberOfWorkers) {
+  const SparseStateSpace chain = sparse_cases::SpringChain(60, 2.0, 300.0, 0.8);
+  std::vector<double> w = robustness::LogSpace(0.01, 100.0, 37);
+  const robustness::FrequencyResponseResult one = SparseFrequencyResponse(chain, w, 1);
+  ASSERT_TRUE(one.ok());
+  for (int threads : {2, 3, 0, 64}) {
+    const robustness::FrequencyResponseResult r = SparseFrequencyResponse(chain, w, threads);
+    ASSERT_EQ(r.response.size(), one.response.size());
+    for (std::size_t k = 0; k < w.size(); ++k)
+      EXPECT_TRUE((r.response[k].array() == one.response[k].array()).all()) << threads << " " << k;
+    const robustness::SigmaResponse a = SparseSingularValues(chain, w, 1), b = SparseSingularValues(chain, w, threads);
+    for (std::size_t k = 0; k < w.size(); ++k)
+      EXPECT_TRUE((a.singular_values[k].array() == b.singular_values[k].array()).all()) << threads << " " << k;
+  }
+  // A frequency that is not finite is refused before any worker starts, whatever the split.
+  w[20] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(SparseFrequencyResponse(chain, w, 2), std::invalid_argument);
+  // And on the heat equation, from w = 0, with more frequencies than one worker's share.
+  const SparseStateSpace heat = sparse_cases::HeatEquation(500, {100, 350});
+  const std::vector<double> w2 = {0.0, 1.0, 2.0, 3.0, 4.0};
+  const robustness::FrequencyResponseResult h1 = SparseFrequencyResponse(heat, w2, 1), h2 = SparseFrequencyResponse(heat, w2, 2);
+  EXPECT_EQ(h1.pole_hits, h2.pole_hits);
+  for (std::size_t k = 0; k < w2.size(); ++k) EXPECT_TRUE((h1.response[k].array() == h2.response[k].array()).all());
+}
+
 TEST(SparseFrequencyResponse, AgreesWithTheDenseRouteWithADescriptor) {
   const SparseStateSpace s = sparse_cases::SpringChain(40, 2.0, 300.0, 0.8);
   const StateSpace dense = ToDense(s);

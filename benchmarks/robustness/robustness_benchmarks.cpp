@@ -45,6 +45,24 @@ StateSpace RandomStable(int n, unsigned seed) {
   return s;
 }
 
+// RandomStable with m inputs and p outputs (the side-by-side shapes against SLICOT's
+// AB13DD: 5 x 5, n = 10, 50, 200), D = 0.
+StateSpace RandomStableMimo(int n, int m, int p, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  StateSpace s;
+  s.A.resize(n, n);
+  for (int i = 0; i < n * n; ++i) s.A.data()[i] = normal(gen) / std::sqrt(static_cast<double>(n));
+  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(s.A, false).eigenvalues();
+  s.A.diagonal().array() -= e.real().maxCoeff() + 0.05;
+  s.B.resize(n, m);
+  s.C.resize(p, n);
+  for (int i = 0; i < n * m; ++i) s.B.data()[i] = normal(gen);
+  for (int i = 0; i < p * n; ++i) s.C.data()[i] = normal(gen);
+  s.D = Eigen::MatrixXd::Zero(p, m);
+  return s;
+}
+
 // n/2 modes with natural frequencies log-spaced over 0.1..100 rad/s and damping 0.001..0.05.
 StateSpace Modal(int n, unsigned seed) {
   std::mt19937 gen(seed);
@@ -116,6 +134,21 @@ void BM_HinfNorm(benchmark::State& state) {
   state.SetLabel(std::string(rb::ToString(r.status)) + (r.message.empty() ? "" : ": " + r.message));
 }
 BENCHMARK(BM_HinfNorm)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+
+// Seeds 1..3 at each size, the same systems as scripts/ab13dd-side-by-side.m reads.
+void BM_HinfNormMimo5x5(benchmark::State& state) {
+  const StateSpace g = RandomStableMimo(static_cast<int>(state.range(0)), 5, 5,
+                                        static_cast<unsigned>(state.range(1)));
+  rb::HinfNormResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = rb::HinfNorm(g));
+  state.counters["level_set_steps"] = r.iterations;
+  state.counters["converged"] = r.ok();
+  state.counters["norm"] = r.norm;
+  state.SetLabel(r.method);
+}
+BENCHMARK(BM_HinfNormMimo5x5)
+    ->ArgsProduct({{10, 50, 200}, {1, 2, 3}})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_HinfNormModal(benchmark::State& state) {
   const StateSpace g = Modal(static_cast<int>(state.range(0)), 5);

@@ -25,9 +25,14 @@ void BM_SparseHeatFrequencyResponse200(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const SparseStateSpace s = galata::sparse_cases::HeatEquation(n, {n / 5, 7 * n / 10});
   const std::vector<double> w = rb::LogSpace(1.0, 1e10, 200);
-  for (auto _ : state) benchmark::DoNotOptimize(galata::SparseFrequencyResponse(s, w));
+  const int threads = static_cast<int>(state.range(1));
+  for (auto _ : state) benchmark::DoNotOptimize(galata::SparseFrequencyResponse(s, w, threads));
 }
-BENCHMARK(BM_SparseHeatFrequencyResponse200)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+// Second argument: workers (0: one per core, 2 on this machine).
+BENCHMARK(BM_SparseHeatFrequencyResponse200)
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_SparseHeatPeak(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

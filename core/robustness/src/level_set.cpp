@@ -22,6 +22,8 @@ constexpr double kNearReal = 1e-6;
 // Below this feedthrough of the Cayley transform the n x n matrix would carry 1/df: use the
 // (n + 1) pencil instead, which keeps every entry bounded.
 constexpr double kDirectFeedthrough = 0.05;
+// The Hamiltonian matrix replaces the pencil when sigma_max(D / gamma)^2 is at most this.
+constexpr double kMatrixRouteFeedthrough = 0.5;
 
 double MatrixScale(const Eigen::MatrixXd& m) {
   return m.size() == 0 ? 0.0 : m.cwiseAbs().colwise().sum().maxCoeff();
@@ -200,9 +202,58 @@ Roots SquaredPhaseDiscrete(const FrequencyEvaluator& g) {
   return r;
 }
 
+// sigma(G) = gamma, continuous, with R = I - Dk' Dk well conditioned (Dk = D / gamma): the
+// input u = R^-1 (Dk' C x + Bk' p) eliminated from the extended pencil leaves the 2n x 2n
+// Hamiltonian matrix
+//   [ A + Bk R^-1 Dk' C           Bk R^-1 Bk'          ]
+//   [ -C' (I + Dk R^-1 Dk') C     -(A + Bk R^-1 Dk' C)' ],
+// whose eigenvalues (QR, DGEEV) cost about 0.4 of the pencil's QZ on this machine (ADR 0014).
+bool HamiltonianMatrixLevel(const FrequencyEvaluator& g, double gamma, Roots& r) {
+  const int n = g.num_states();
+  const Eigen::MatrixXd bk = g.input_matrix() / gamma;
+  const Eigen::MatrixXd& c = g.output_matrix();
+  const Eigen::MatrixXd dk = g.feedthrough() / gamma;
+  Eigen::MatrixXd f = g.hessenberg();  // A + Bk R^-1 Dk' C
+  Eigen::MatrixXd top_right, bottom_left;
+  if (dk.cwiseAbs().maxCoeff() == 0.0) {
+    top_right = bk * bk.transpose();
+    bottom_left = -(c.transpose() * c);
+  } else {
+    bool ok = false;
+    const Eigen::VectorXd sd = lapack::SingularValues(dk, ok);
+    // R's smallest eigenvalue is 1 - sigma_max(Dk)^2: keep R^-1 within a factor 2 of I.
+    if (!ok || !(sd(0) * sd(0) <= kMatrixRouteFeedthrough)) return false;
+    const Eigen::MatrixXd rm =
+        Eigen::MatrixXd::Identity(dk.cols(), dk.cols()) - dk.transpose() * dk;
+    const Eigen::LLT<Eigen::MatrixXd> llt(rm);
+    if (llt.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd rinv_bt = llt.solve(bk.transpose());         // R^-1 Bk'
+    const Eigen::MatrixXd rinv_dc = llt.solve(dk.transpose() * c);     // R^-1 Dk' C
+    f += bk * rinv_dc;
+    top_right = bk * rinv_bt;
+    bottom_left = -(c.transpose() * c + (dk.transpose() * c).transpose() * rinv_dc);
+  }
+  Eigen::MatrixXd hm(2 * n, 2 * n);
+  hm.topLeftCorner(n, n) = f;
+  hm.topRightCorner(n, n) = 0.5 * (top_right + top_right.transpose());
+  hm.bottomLeftCorner(n, n) = 0.5 * (bottom_left + bottom_left.transpose());
+  hm.bottomRightCorner(n, n) = -f.transpose();
+  const lapack::Spectrum e = lapack::GeneralEigenvalues(hm);
+  r.method = "hamiltonian_matrix_eig";
+  r.size = 2 * n;
+  r.ok = e.ok;
+  if (!e.ok) return true;
+  const double tau = 100.0 * 2 * n * kEps * std::max(MatrixScale(hm), 1.0);
+  for (Eigen::Index i = 0; i < e.values.size(); ++i) AcceptImaginaryAxis(e.values(i), tau, r.w);
+  return true;
+}
+
 // sigma(G) = gamma: the extended Hamiltonian pencil (continuous) or the symplectic pencil
-// (discrete) of K = G / gamma at level 1, unknowns (x, costate, u).
-Roots PencilLevel(const FrequencyEvaluator& g, double gamma) {
+// (discrete) of K = G / gamma at level 1, unknowns (x, costate, u); with `allow_matrix`, the
+// Hamiltonian matrix instead where it applies.
+Roots PencilLevel(const FrequencyEvaluator& g, double gamma, bool allow_matrix) {
+  Roots r;
+  if (allow_matrix && !g.is_discrete() && HamiltonianMatrixLevel(g, gamma, r)) return r;
   const int n = g.num_states();
   const Eigen::MatrixXd h = StateMatrix(g);
   const Eigen::MatrixXd bk = g.input_matrix() / gamma;
@@ -219,7 +270,6 @@ Roots PencilLevel(const FrequencyEvaluator& g, double gamma) {
   pm.block(2 * n, n, m, n) = bk.transpose();
   pm.block(2 * n, 2 * n, m, m) = dk.transpose() * dk - Eigen::MatrixXd::Identity(m, m);
   pn.block(0, 0, n, n).setIdentity();
-  Roots r;
   r.size = size;
   if (!g.is_discrete()) {
     // s x = A x + B u;  s p = -C^T C x - A^T p - C^T D u;  0 = D^T C x + B^T p + (D^T D - 1) u
@@ -405,7 +455,7 @@ Crossings SingularValueCrossings(const FrequencyEvaluator& g, double gamma,
   if (method == LevelSetMethod::kSquaredSiso)
     roots = g.is_discrete() ? SquaredLevelDiscrete(g, gamma) : SquaredLevelContinuous(g, gamma);
   else
-    roots = PencilLevel(g, gamma);
+    roots = PencilLevel(g, gamma, options.method == LevelSetMethod::kAuto);
   return Finish(g, std::move(roots), IsSiso(g), true, gamma, options);
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <random>
 #include <stdexcept>
 
 #include "galata/robustness/frequency_evaluator.hpp"
@@ -48,6 +50,42 @@ TEST(LevelSet, EveryMimoCrossingHasASingularValueOnTheLevel) {
   for (double w : c.frequency_rad_s) {
     const Eigen::VectorXd s = testing::SingularValues(e.Evaluate(w));
     EXPECT_LE((s.array() - gamma).abs().minCoeff(), 1e-8 * gamma) << w;
+  }
+}
+
+// The Hamiltonian matrix (u eliminated) and the extended pencil are two realisations of the
+// same condition det(gamma^2 I - G(jw)^H G(jw)) = 0: they must find the same crossings. The
+// feedthrough is scaled to sigma_max(D) / gamma = 0, 0.3, 0.6 (matrix) and 0.9 (beyond the
+// matrix route's bound of 1/sqrt(2): the pencil is kept).
+TEST(LevelSet, TheHamiltonianMatrixAndPencilFindTheSameMimoCrossings) {
+  for (unsigned seed = 21; seed <= 25; ++seed) {
+    for (double ratio : {0.0, 0.3, 0.6, 0.9}) {
+      StateSpace g = testing::RandomStable(12, seed, 3, 4);
+      const double gamma = 0.5 * testing::SingularValues(FrequencyEvaluator(g).Evaluate(0.0))(0);
+      if (ratio > 0.0) {
+        std::mt19937 gen(seed);
+        std::normal_distribution<double> normal(0.0, 1.0);
+        for (int i = 0; i < g.D.size(); ++i) g.D.data()[i] = normal(gen);
+        g.D *= ratio * gamma / testing::SingularValues(g.D.cast<std::complex<double>>())(0);
+      }
+      const FrequencyEvaluator e(g);
+      CrossingOptions pencil;
+      pencil.method = LevelSetMethod::kPencil;
+      const Crossings a = SingularValueCrossings(e, gamma), b = SingularValueCrossings(e, gamma, pencil);
+      ASSERT_EQ(a.status, AnalysisStatus::kConverged);
+      ASSERT_EQ(b.status, AnalysisStatus::kConverged);
+      EXPECT_EQ(a.method, ratio < 0.8 ? "hamiltonian_matrix_eig" : "hamiltonian_pencil_qz");
+      if (ratio < 0.8) EXPECT_EQ(a.eigenproblem_size, 24);  // 2n, against the pencil's 2n + m
+      EXPECT_GT(b.eigenproblem_size, 24);
+      EXPECT_EQ(b.method, "hamiltonian_pencil_qz");
+      ASSERT_EQ(a.frequency_rad_s.size(), b.frequency_rad_s.size()) << seed << " " << ratio;
+      ASSERT_FALSE(a.frequency_rad_s.empty());
+      for (std::size_t i = 0; i < a.frequency_rad_s.size(); ++i) {
+        EXPECT_LE(RelativeError(a.frequency_rad_s[i], b.frequency_rad_s[i]), 1e-9) << seed;
+        const Eigen::VectorXd s = testing::SingularValues(e.Evaluate(a.frequency_rad_s[i]));
+        EXPECT_LE((s.array() - gamma).abs().minCoeff(), 1e-8 * gamma) << seed << " " << ratio;
+      }
+    }
   }
 }
 

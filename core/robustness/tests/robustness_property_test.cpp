@@ -96,6 +96,25 @@ TEST(HinfNorm, SquaredAndPencilRoutesAgreeForSiso) {
   }
 }
 
+TEST(HinfNorm, HamiltonianMatrixAndPencilRoutesAgreeForMimo) {
+  int mimo = 0;
+  for (StateSpace g : RandomSystems()) {
+    if (g.num_inputs() == 1 && g.num_outputs() == 1) continue;
+    ++mimo;
+    for (double d : {0.0, 0.05}) {
+      g.D.setConstant(d);
+      HinfNormOptions pencil;
+      pencil.method = LevelSetMethod::kPencil;
+      const HinfNormResult a = HinfNorm(g), b = HinfNorm(g, pencil);
+      ASSERT_TRUE(a.ok() && b.ok());
+      EXPECT_EQ(a.method, "level_set/hamiltonian_matrix_eig");
+      EXPECT_EQ(b.method, "level_set/hamiltonian_pencil_qz");
+      EXPECT_LE(RelativeError(a.norm, b.norm), 2e-12);
+    }
+  }
+  EXPECT_GE(mimo, 3);
+}
+
 TEST(LevelSet, TheSquaredAndPencilRoutesFindTheSameCrossings) {
   for (double ts : {0.0, 0.02}) {
     for (unsigned seed = 11; seed <= 15; ++seed) {

@@ -97,12 +97,16 @@ class SparseFrequencyEvaluator {
 };
 
 // G on a list of frequencies by the sparse route; method "sparse_lu/klu". A frequency on a pole
-// is listed in pole_hits.
+// is listed in pole_hits. The frequencies are shared among `threads` workers (0: one per core);
+// the result is bit-identical whatever the number.
 robustness::FrequencyResponseResult SparseFrequencyResponse(const SparseStateSpace& system,
-                                                            const std::vector<double>& frequency_rad_s);
+                                                            const std::vector<double>& frequency_rad_s,
+                                                            int threads = 0);
 
-// Every singular value of G on a list of frequencies by the sparse route (+inf at a pole).
-robustness::SigmaResponse SparseSingularValues(const SparseStateSpace& system, const std::vector<double>& frequency_rad_s);
+// Every singular value of G on a list of frequencies by the sparse route (+inf at a pole);
+// `threads` as above.
+robustness::SigmaResponse SparseSingularValues(const SparseStateSpace& system, const std::vector<double>& frequency_rad_s,
+                                               int threads = 0);
 
 // The automatic band of a sparse system: `margin_decades` beyond the estimated slowest and
 // fastest mode rates (ModeRateEstimates), clipped to pi/Ts.

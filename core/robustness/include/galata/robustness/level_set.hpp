@@ -15,7 +15,9 @@
 // condition recover (CrossingOptions::refine).
 //
 // General route (kPencil, and MIMO): the extended Hamiltonian pencil (continuous) or the
-// symplectic pencil (discrete) of size 2n + m, solved by QZ (Boyd & Balakrishnan 1990).
+// symplectic pencil (discrete) of size 2n + m, solved by QZ (Boyd & Balakrishnan 1990). For
+// MIMO under kAuto, a continuous system whose sigma_max(D) is at most gamma / sqrt(2) uses the
+// 2n x 2n Hamiltonian matrix with the input eliminated instead (QR, not QZ).
 #include <string>
 #include <vector>
 
@@ -25,7 +27,7 @@
 namespace galata::robustness {
 
 enum class LevelSetMethod {
-  kAuto,         // kSquaredSiso for SISO, kPencil otherwise
+  kAuto,         // kSquaredSiso for SISO; MIMO: the Hamiltonian matrix, else kPencil
   kSquaredSiso,  // n x n (or n + 1) real problem in w^2 or cos(w Ts); SISO only
   kPencil,       // Hamiltonian / symplectic pencil of size 2n + m, any system
 };
