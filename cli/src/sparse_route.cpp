@@ -28,6 +28,20 @@ RoutedSystem LoadRoutedSystem(const std::string& path, const std::string& route)
     s.sparse = LoadSparseSystemFile(path);
   } else {
     s.dense = LoadSystemFile(path);
+    if (s.dense.num_states() == 0) {  // a static gain: nothing to factor, the dense route is exact
+      if (requested == SystemRoute::kSparse)
+        throw UsageError(path + ": a static gain (no states) has no sparse route; use --route auto or dense");
+      s.sparse.D = s.dense.D;
+      s.sparse.B.resize(0, s.dense.D.cols());
+      s.sparse.C.resize(s.dense.D.rows(), 0);
+      s.sparse.inputs = s.dense.inputs;
+      s.sparse.outputs = s.dense.outputs;
+      s.sparse.sample_time_s = s.dense.sample_time_s;
+      s.route.route = SystemRoute::kDense;
+      s.route.automatic = requested == SystemRoute::kAuto;
+      s.route.reason = "a static gain (no states)";
+      return s;
+    }
     s.sparse = ToSparse(s.dense);
   }
   s.route = ChooseRoute(s.sparse, requested);

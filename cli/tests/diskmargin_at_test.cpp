@@ -43,6 +43,22 @@ TEST(CliDiskmarginAt, BreaksTheLoopWhereAskedAndBothIsTheTightest) {
   EXPECT_EQ(lat["loop_at_a_time"][3]["loop"], "yaw");
 }
 
+// The spinning satellite of MathWorks' diskmargin page, P = C (sI - A)^-1 with A = [0 10; -10 0],
+// C = [1 10; -10 1], and its static controller K = [1 -2; 0 1] given as a system file with no
+// states (D alone), broken at the plant outputs: the page bounds the multiloop margin within
+// [0.3754, 0.3762].
+TEST(CliDiskmarginAt, AStaticGainControllerFileOnTheMathWorksSatellite) {
+  const std::string p = WriteInput("satellite.yaml",
+                                   "A: [[0, 10], [-10, 0]]\nB: [[1, 0], [0, 1]]\nC: [[1, 10], [-10, 1]]\nD: [[0, 0], [0, 0]]\n");
+  const std::string k = WriteInput("static-k.yaml", "D:\n  - [1, -2]\n  - [0, 1]\n");
+  const nlohmann::json j = RunJson(Galata() + " diskmargin --plant " + p + " --controller " + k + " --at output --multiloop --format json");
+  EXPECT_EQ(j["broken_at"], "output");
+  const double lower = j["alpha_lower"].get<double>(), upper = j["alpha_upper"].get<double>();
+  EXPECT_GE(lower, 0.3754 - 5e-5);
+  EXPECT_LE(upper, 0.3762 + 5e-5);
+  EXPECT_LE(upper - lower, 1e-6 * upper);  // two blocks: mu's bounds meet
+}
+
 TEST(CliDiskmarginAt, RefusesIncompleteOrConflictingLoops) {
   const std::string p = WriteInput("at-plant.yaml", kPlant), k = WriteInput("at-controller.yaml", kController);
   ExpectUsageError(Galata() + " diskmargin --plant " + p + " --at input", "--plant, --controller and --at");

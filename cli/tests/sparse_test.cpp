@@ -101,4 +101,14 @@ TEST(CliSparse, RefusesWhatTheSparseRouteCannotDoBeforeAnyWork) {
   EXPECT_FALSE(std::filesystem::exists(WorkDir() / "x.svg"));
 }
 
+// A static gain (a system file with D alone) takes the dense route, where its norm is exact:
+// sigma_max([1 -2; 0 1]) = 1 + sqrt(2); it has no sparse route to take.
+TEST(CliSparse, AStaticGainTakesTheDenseRouteAndItsNormIsSigmaMaxOfD) {
+  const std::string file = WriteInput("static-gain.yaml", "D:\n  - [1, -2]\n  - [0, 1]\n");
+  const nlohmann::json j = RunJson(Galata() + " hinfnorm --system " + file + " --format json");
+  EXPECT_TRUE(j["is_exact"].get<bool>());
+  EXPECT_LE(std::abs(j["norm"].get<double>() - (1.0 + std::sqrt(2.0))), 1e-15 * (1.0 + std::sqrt(2.0)));
+  ExpectUsageError(Galata() + " hinfnorm --system " + file + " --route sparse", "a static gain (no states) has no sparse route");
+}
+
 }  // namespace

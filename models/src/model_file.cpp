@@ -173,13 +173,28 @@ StateSpace ReadSystem(const YAML::Node& root_node, const std::string& path) {
                 "unknown key for this command, which reads dense systems (a descriptor E is read by freqresp, sigma "
                 "and hinfnorm)");
   StateSpace s;
-  s.A = root.Matrix("A");
-  if (s.A.rows() != s.A.cols())
-    root.FailAt(root_node["A"], "A", "must be square, is " + std::to_string(s.A.rows()) + "x" + std::to_string(s.A.cols()));
-  const int n = static_cast<int>(s.A.rows());
-  s.B = root.Matrix("B", n, -1);
-  s.C = root.Matrix("C", -1, n);
-  s.D = root.Matrix("D", static_cast<int>(s.C.rows()), static_cast<int>(s.B.cols()));
+  // A static gain (no states) is D alone: A, B and C are given together or not at all.
+  const bool has_a = root.Has("A"), has_b = root.Has("B"), has_c = root.Has("C");
+  int n = 0;
+  if (!has_a && !has_b && !has_c) {
+    s.D = root.Matrix("D");
+    s.A = Eigen::MatrixXd::Zero(0, 0);
+    s.B = Eigen::MatrixXd::Zero(0, s.D.cols());
+    s.C = Eigen::MatrixXd::Zero(s.D.rows(), 0);
+  } else {
+    if (has_a) {
+      s.A = root.Matrix("A");
+      if (s.A.rows() != s.A.cols())
+        root.FailAt(root_node["A"], "A", "must be square, is " + std::to_string(s.A.rows()) + "x" + std::to_string(s.A.cols()));
+    }
+    for (const char* key : {"A", "B", "C"})
+      if (!root.Has(key))
+        root.Fail(key, "missing required key (A, B and C are given together, or all three left out for a static gain D)");
+    n = static_cast<int>(s.A.rows());
+    s.B = root.Matrix("B", n, -1);
+    s.C = root.Matrix("C", -1, n);
+    s.D = root.Matrix("D", static_cast<int>(s.C.rows()), static_cast<int>(s.B.cols()));
+  }
   if (root.Has("states")) s.states = root.StringList("states");
   if (root.Has("inputs")) s.inputs = root.StringList("inputs");
   if (root.Has("outputs")) s.outputs = root.StringList("outputs");
@@ -268,9 +283,11 @@ std::string SystemFileText(const StateSpace& s, const std::string& comment) {
   names("inputs", s.inputs);
   names("outputs", s.outputs);
   if (s.is_discrete()) os << "sample_time_s: " << s.sample_time_s << "\n";
-  matrix("A", s.A);
-  matrix("B", s.B);
-  matrix("C", s.C);
+  if (s.num_states() > 0) {  // a static gain is D alone
+    matrix("A", s.A);
+    matrix("B", s.B);
+    matrix("C", s.C);
+  }
   matrix("D", s.D);
   return os.str();
 }

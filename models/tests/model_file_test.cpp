@@ -196,6 +196,33 @@ TEST(SystemFile, RefusesNaNUnknownKeysAndBadNames) {
   ExpectSystemRefused(std::string(kSystem) + "sample_time_s: -0.1\n", "sample_time_s", "must be positive");
 }
 
+// A static gain (a controller K = [1 -2; 0 1], say) has no states: D alone, and the writer
+// writes it back that way.
+TEST(SystemFile, AStaticGainIsDAloneAndRoundTrips) {
+  const StateSpace k = LoadSystemText("inputs: [y1, y2]\nD:\n  - [1, -2]\n  - [0, 1]\n  - [3, 4]\n", "gain.yaml");
+  EXPECT_EQ(k.num_states(), 0);
+  EXPECT_EQ(k.B.rows(), 0);
+  EXPECT_EQ(k.B.cols(), 2);
+  EXPECT_EQ(k.C.rows(), 3);
+  EXPECT_EQ(k.C.cols(), 0);
+  EXPECT_EQ(k.D(0, 1), -2.0);
+  EXPECT_EQ(k.D(2, 0), 3.0);
+  const std::string text = SystemFileText(k, "a static gain");
+  EXPECT_EQ(text.find("A:"), std::string::npos) << text;
+  const StateSpace r = LoadSystemText(text, "written.yaml");
+  EXPECT_EQ(r.num_states(), 0);
+  EXPECT_TRUE((r.D.array() == k.D.array()).all());
+  EXPECT_EQ(r.inputs, k.inputs);
+  // Part of a state-space triple is refused, naming the missing key.
+  ExpectSystemRefused("A: [[-1]]\nB: [[1]]\nD: [[0]]\n", "C", "A, B and C are given together");
+  ExpectSystemRefused("B: [[1]]\nD: [[0]]\n", "A", "A, B and C are given together");
+  // And a static gain still needs its D, finite.
+  ExpectSystemRefused("inputs: [u]\n", "D", "missing required key");
+  ExpectSystemRefused("D: [[.inf]]\n", "D[1][1]", "must be finite");
+  // Its names are checked against D's sizes.
+  ExpectSystemRefused("inputs: [a, b, c]\nD: [[1, 2]]\n", "inputs", "lists 3 names for 2");
+}
+
 TEST(SystemFile, WriteThenReadIsBitExact) {
   StateSpace s;
   s.A = Eigen::MatrixXd::Random(3, 3);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "format.hpp"
@@ -19,6 +20,7 @@
 #include "galata/robustness/disk_margin.hpp"
 #include "galata/robustness/hinf_norm.hpp"
 #include "galata/robustness/margins.hpp"
+#include "galata/validation/measurements.hpp"
 
 namespace galata::validation {
 
@@ -29,6 +31,7 @@ namespace rb = galata::robustness;
 constexpr const char* kSeiler = "Seiler, Packard & Gahinet, IEEE CSM 40(5) 2020";
 constexpr const char* kSkogestad = "Skogestad & Postlethwaite 2005, Ex. 3.8";
 constexpr const char* kClosedForm = "closed form";
+constexpr const char* kDoyle = "Doyle, IEEE TAC 23(4) 1978";
 constexpr const char* kMathWorks = "MathWorks Robust Control Toolbox, diskmargin reference page";
 
 // What one analysis gives: its value, status and method.
@@ -108,6 +111,14 @@ Outcome PhaseMargin(const StateSpace& loop) {
   const rb::MarginReport m = rb::StabilityMargins(loop);
   return {m.phase_margin_deg, rb::ToString(m.status), m.method};
 }
+Outcome DelayMargin(const StateSpace& loop) {
+  const rb::MarginReport m = rb::StabilityMargins(loop);
+  return {m.delay_margin_s, rb::ToString(m.status), m.method};
+}
+Outcome GainInterval(const StateSpace& loop, bool upper) {
+  const rb::MarginReport m = rb::StabilityMargins(loop);
+  return {upper ? m.upper_gain_margin : m.lower_gain_margin, rb::ToString(m.status), m.method};
+}
 Outcome DiskAlpha(const StateSpace& loop) {
   const rb::DiskMarginResult d = rb::DiskMargin(loop);
   return {d.alpha, rb::ToString(d.status), d.norm.method};
@@ -123,6 +134,91 @@ Outcome Multiloop(const StateSpace& loop) {
 Outcome SparseNorm(const SparseStateSpace& s) {
   const SparsePeakResult p = SparsePeak(s);
   return {p.peak.value, std::string(rb::ToString(p.peak.status)) + ", " + rb::ToString(p.peak.bound), p.peak.method};
+}
+
+// Doyle's LQG example (IEEE TAC 23(4), 1978): x' = [1 1; 0 1] x + [0; 1] u, y = [1 0] x, the
+// full-state gain F = f [1 1] and the Kalman gain L = d [1; 1] (f = 2 + sqrt(4 + q), d = 2 +
+// sqrt(4 + sigma)), the loop broken at the plant input: L = K P with K = F (sI - A + BF + LC)^-1 L.
+StateSpace DoyleLqgLoop(double f, double d) {
+  StateSpace p;
+  p.A = (Eigen::MatrixXd(2, 2) << 1, 1, 0, 1).finished();
+  p.B = (Eigen::MatrixXd(2, 1) << 0, 1).finished();
+  p.C = (Eigen::MatrixXd(1, 2) << 1, 0).finished();
+  p.D = Eigen::MatrixXd::Zero(1, 1);
+  const Eigen::MatrixXd fk = f * Eigen::MatrixXd::Ones(1, 2), lk = d * Eigen::MatrixXd::Ones(2, 1);
+  StateSpace k;
+  k.A = p.A - p.B * fk - lk * p.C;
+  k.B = lk;
+  k.C = fk;
+  k.D = Eigen::MatrixXd::Zero(1, 1);
+  return LoopAt(p, k, BreakPoint::kInput);
+}
+
+// ---- Margins from their definitions, for loops without a closed form ----
+// None of these uses a crossing, a level set or a frequency response: only the closed-loop
+// eigenvalues of a SISO loop L under negative feedback through a complex gain g,
+// A - g B (1 + g D)^-1 C.
+double ClosedLoopAbscissa(const StateSpace& l, std::complex<double> g) {
+  using Cd = std::complex<double>;
+  const Cd den = Cd(1.0) + g * l.D(0, 0);
+  const Eigen::MatrixXcd a = l.A.cast<Cd>() - (g / den) * (l.B.cast<Cd>() * l.C.cast<Cd>());
+  return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a, false).eigenvalues().real().maxCoeff();
+}
+
+// The least t in (0, t_max) where abscissa(t) reaches 0: a grid of `points`, then bisection to
+// the last bit; +inf when the grid sees no sign change.
+template <class F>
+double FirstInstability(F abscissa, double t_max, int points) {
+  double lo = 0.0;
+  for (int k = 1; k <= points; ++k) {
+    const double t = t_max * k / points;
+    if (abscissa(t) < 0.0) {
+      lo = t;
+      continue;
+    }
+    double hi = t;
+    for (int it = 0; it < 200 && hi - lo > 2e-16 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (abscissa(mid) < 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// Phase margin, degrees: the least phase lag e^{-j phi} that puts a closed-loop pole on the axis.
+double PhaseMarginByDefinition(const StateSpace& l) {
+  return FirstInstability([&](double phi) { return ClosedLoopAbscissa(l, std::polar(1.0, -phi)); }, std::numbers::pi, 3600) * 180.0 /
+         std::numbers::pi;
+}
+
+// Disk margin (skew 0): the least |delta| for which f = (1 + delta/2)/(1 - delta/2) destabilises,
+// over the directions of delta (a 720-point scan, then golden-section refinement of the worst).
+double DiskMarginByDefinition(const StateSpace& l) {
+  auto radius = [&](double theta) {
+    return FirstInstability([&](double r) {
+      const std::complex<double> delta = std::polar(r, theta);
+      return ClosedLoopAbscissa(l, (1.0 + 0.5 * delta) / (1.0 - 0.5 * delta));
+    }, 2.0 * (1.0 - 1e-12), 400);
+  };
+  const int scan = 720;
+  double worst = std::numeric_limits<double>::infinity(), at = 0.0;
+  for (int k = 0; k < scan; ++k) {
+    const double theta = 2.0 * std::numbers::pi * k / scan, r = radius(theta);
+    if (r < worst) {
+      worst = r;
+      at = theta;
+    }
+  }
+  const double step = 2.0 * std::numbers::pi / scan;
+  double refined_at = 0.0;
+  return -GoldenMaximum([&](double theta) { return -radius(theta); }, at - step, at + step, &refined_at);
+}
+
+// The NT-33A bank-angle loop of examples/nt33a-bank-loop-margins: 0.5 phi / aileron at the
+// trim of Nt33aChain, negative unit feedback.
+StateSpace Nt33aBankLoop() {
+  return BuildLoop(Nt33aChain().lateral, {"bank", {"aileron_rad"}, {"phi_rad"}, 0.5, FeedbackSign::kNegative, {}});
 }
 
 // 1 / max_w mu(S - I/2) of the satellite, from mu's closed form.
@@ -150,6 +246,31 @@ std::vector<BenchmarkRow> RunRobustnessBenchmark() {
   // Discrete: 0.5 / (z - 1), Ts = 0.1 s: the closed-loop pole 1 - k leaves the unit circle at k = 2.
   const StateSpace discrete = Scalar(1.0, 1.0, 0.5, 0.0, 0.1);
   rows.push_back(Run("0.5/(z-1), Ts = 0.1 s", "gain margin", 4.0, "4 at pi/Ts", kClosedForm, [&] { return GainMargin(discrete); }));
+  // Its delay margin: the phase margin over the crossover frequency.
+  rows.push_back(Run("2/(s+1)^3", "delay margin, s", (std::numbers::pi - 3.0 * std::atan(wc)) / wc, "", kClosedForm,
+                     [&] { return DelayMargin(lag3); }));
+  // Time-delay-limited: 50/s has 90 deg of phase margin but crosses over at 50 rad/s, so a delay of
+  // pi/100 s (31 ms) destabilises it.
+  const StateSpace fast_integrator = Scalar(0.0, 1.0, 50.0, 0.0);
+  rows.push_back(Run("50/s", "delay margin, s", std::numbers::pi / 100.0, "pi/100", kClosedForm,
+                     [&] { return DelayMargin(fast_integrator); }));
+  // Conditionally stable: 300 (s+1)^2 / (s^3 (s+10)^2). Its phase -270 + 2 atan(w) - 2 atan(w/10)
+  // is -180 where w^2 - 9 w + 10 = 0: the gain may fall to 1/|L(j w1)| or rise to 1/|L(j w2)|.
+  const StateSpace conditional = Companion({300.0, 600.0, 300.0}, {1.0, 20.0, 100.0, 0.0, 0.0, 0.0});
+  auto inverse_gain = [](double w) { return w * w * w * (w * w + 100.0) / (300.0 * (1.0 + w * w)); };
+  const double w1 = (9.0 - std::sqrt(41.0)) / 2.0, w2 = (9.0 + std::sqrt(41.0)) / 2.0;
+  rows.push_back(Run("300(s+1)^2/(s^3(s+10)^2)", "lower gain margin", inverse_gain(w1), "", kClosedForm,
+                     [&] { return GainInterval(conditional, false); }));
+  rows.push_back(Run("300(s+1)^2/(s^3(s+10)^2)", "upper gain margin", inverse_gain(w2), "", kClosedForm,
+                     [&] { return GainInterval(conditional, true); }));
+  // Doyle's LQG loop with q = sigma = 60 (f = d = 10): the characteristic polynomial with a gain m
+  // at the plant input is s^4 + 16 s^3 + 66 s^2 + (200 m - 184) s + 101 - 100 m; Routh-Hurwitz
+  // gives stability exactly for (97 - 8 sqrt(85))/25 < m < 1 + 1/(d f) = 1.01. No guaranteed margin.
+  rows.push_back(Run("Doyle 1978 LQG, q = sigma = 60, at the plant input", "upper gain margin", 1.01, "1 + 1/(df) = 1.01",
+                     kDoyle + std::string("; Routh-Hurwitz, ") + kClosedForm, [] { return GainInterval(DoyleLqgLoop(10.0, 10.0), true); }));
+  rows.push_back(Run("Doyle 1978 LQG, q = sigma = 60, at the plant input", "lower gain margin", (97.0 - 8.0 * std::sqrt(85.0)) / 25.0,
+                     "(97 - 8 sqrt(85))/25", kDoyle + std::string("; Routh-Hurwitz, ") + kClosedForm,
+                     [] { return GainInterval(DoyleLqgLoop(10.0, 10.0), false); }));
   // Lightly damped: w^2 / (s^2 + 2 zeta w s + w^2), zeta = 0.01: peak 1 / (2 zeta sqrt(1 - zeta^2)).
   const StateSpace resonance = Companion({4.0}, {1.0, 0.04, 4.0});
   rows.push_back(Run("resonance, zeta = 0.01", "H-infinity norm", 1.0 / (2 * 0.01 * std::sqrt(1 - 1e-4)), "", kClosedForm,
@@ -168,6 +289,12 @@ std::vector<BenchmarkRow> RunRobustnessBenchmark() {
     rows.push_back(Run("25/(s^3+10s^2+10s+10)", what + ", upper end", g.high, Sig(g.high, 5), kMathWorks,
                        [&] { return DiskGain(TutorialLoop(), g.skew, true); }, 5, PrintedTolerance(g.high, 4)));
   }
+  // The NT-33A's bank-angle loop, against the margins' definitions (closed-loop eigenvalues).
+  constexpr const char* kDefinition = "definition: closed-loop eigenvalues under the perturbation";
+  rows.push_back(Run("NT-33A bank loop, 0.5 phi/aileron", "phase margin, deg", PhaseMarginByDefinition(Nt33aBankLoop()), "", kDefinition,
+                     [] { return PhaseMargin(Nt33aBankLoop()); }));
+  rows.push_back(Run("NT-33A bank loop, 0.5 phi/aileron", "disk margin alpha", DiskMarginByDefinition(Nt33aBankLoop()), "", kDefinition,
+                     [] { return DiskAlpha(Nt33aBankLoop()); }));
   // The spinning satellite: loop at a time and simultaneous.
   rows.push_back(Run("spinning satellite, unit feedback", "multiloop disk margin alpha", SatelliteAlpha(), "", std::string(kSkogestad) + "; mu in " + kClosedForm,
                      [] { return Multiloop(Satellite()); }));
