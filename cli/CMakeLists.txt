@@ -15,9 +15,10 @@ galata_add_library(NAME galata_cli EXPORT_NAME cli HEADERS_BASE_DIR src INTERNAL
   src/commands_robustness.cpp
   src/commands_riccati.cpp
   src/commands_simulation.cpp
+  src/commands_study.cpp
   src/sparse_route.cpp
   "${GALATA_VERSION_CPP}"
-  PUBLIC galata::validation galata::analyses galata::simulation galata::reporting galata::robustness galata::riccati galata::riccati_collections
+  PUBLIC galata::validation galata::analyses galata::simulation galata::study galata::reporting galata::robustness galata::riccati galata::riccati_collections
          CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_dependencies(galata_cli galata_version_info)
 

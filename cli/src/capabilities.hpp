@@ -30,6 +30,7 @@ std::vector<Capability> FlightCapabilities();
 std::vector<Capability> RobustnessCapabilities();
 std::vector<Capability> RiccatiCapabilities();
 std::vector<Capability> SimulationCapabilities();
+std::vector<Capability> StudyCapabilities();
 
 // galata-trim's options and behaviour, shared with `galata trim`.
 Command AttachTrim(CLI::App& parent, bool as_subcommand);

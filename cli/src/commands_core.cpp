@@ -20,7 +20,7 @@ const std::vector<Capability>& Capabilities() {
   static const std::vector<Capability> all = [] {
     std::vector<Capability> v;
     for (auto group : {CoreCapabilities, FlightCapabilities, SimulationCapabilities, RobustnessCapabilities,
-                       RiccatiCapabilities}) {
+                       RiccatiCapabilities, StudyCapabilities}) {
       auto g = group();
       v.insert(v.end(), g.begin(), g.end());
     }

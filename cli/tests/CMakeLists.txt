@@ -8,7 +8,7 @@ add_dependencies(galata_cli_test_support galata galata-trim)
 
 galata_add_test(NAME galata_cli_integration_tests LABEL integration
   SOURCES cli_test.cpp cli_failures_test.cpp determinism_tier2_test.cpp analyse_test.cpp simulate_test.cpp plot_test.cpp
-          sparse_test.cpp diskmargin_at_test.cpp
+          sparse_test.cpp diskmargin_at_test.cpp study_cli_test.cpp
   LIBS galata::cli galata::cli_test_support)
 # The tier-2 determinism test runs this build's example programs beside another build's.
 target_compile_definitions(galata_cli_integration_tests PRIVATE

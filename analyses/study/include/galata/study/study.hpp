@@ -1,0 +1,96 @@
+#pragma once
+// Design studies: one question asked of many flight conditions. A study file declares the
+// aircraft model, the sweep (a full-factorial grid or a seeded Latin hypercube) and the point
+// pipeline's analyses; RunStudy evaluates the points through AnalyseFlightCondition on a pool of
+// threads and hands each finished point's record to a callback, one at a time. A record is a JSON
+// object keyed by a deterministic point_id (the sweep index), so records from any number of
+// threads, shards or interrupted runs sort into the same list.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "galata/analyses/flight_condition.hpp"
+#include "galata/models/aircraft_model.hpp"
+
+namespace galata::study {
+
+enum class SweepDesign { kGrid, kLatinHypercube };
+const char* ToString(SweepDesign design);  // "grid", "latin_hypercube"
+
+// A swept variable; values are SI inside (the file's degrees are converted when it is read).
+enum class SweepVariable { kAltitude, kAirspeed, kMach, kFlightPathAngle, kBankAngle };
+// The file's key: altitude_m, airspeed_m_s, mach, flight_path_angle_deg, bank_deg.
+const char* FileKey(SweepVariable variable);
+
+struct SweepAxis {
+  SweepVariable variable = SweepVariable::kAltitude;
+  double from = 0.0, to = 0.0;  // SI (rad for the angles); from <= to
+  int count = 1;                // grid: the number of values, ends included
+};
+
+struct Study {
+  std::string path;        // the study file, as given
+  std::string model_path;  // resolved against the study file's folder
+  AircraftModel model;
+  SweepDesign design = SweepDesign::kGrid;
+  std::vector<SweepAxis> axes;  // in file order; the grid's first axis varies slowest
+  long samples = 0;             // Latin hypercube: the number of points
+  std::uint64_t seed = 1;       // Latin hypercube
+  double trim_tolerance = 1e-9;
+  PointAnalysisOptions analyses;
+};
+
+// Strict, like every loader: unknown keys, wrong types, NaN/Inf, empty or inverted ranges, a
+// variable twice, airspeed with Mach, a point count beyond 10^9 and non-physical values are
+// refused as file:line: key: problem. The model file is loaded and its errors keep its own line.
+Study LoadStudyFile(const std::string& path);
+Study LoadStudyText(const std::string& text, const std::string& display_name, const std::string& base_dir);
+
+// One point of the sweep: the flight condition it asks for, SI.
+struct StudyPoint {
+  long index = 0;
+  std::string id;  // "p" and the index in ten digits: sorts as the index does
+  double altitude_m = 0.0, airspeed_m_s = 0.0, mach = 0.0, flight_path_angle_rad = 0.0, bank_rad = 0.0;
+  bool by_mach = false;  // the airspeed follows from Mach at this altitude
+};
+long PointCount(const Study& study);
+// Deterministic in (study, index): the grid's mixed-radix digits, or the Latin hypercube's
+// strata from a seeded permutation per axis (the same for every thread and every shard).
+StudyPoint PointAt(const Study& study, long index);
+std::string PointId(long index);
+
+// The point through the pipeline, as the record written for it: point_id, index, the condition
+// (SI), status ("analysed" or why not) and the analysis (reporting::ToJson of the point, without
+// the linearisation's matrices). A point that fails is a record with its status and reason; only
+// a programming error escapes as an exception.
+nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing);
+
+struct RunOptions {
+  int threads = 0;                         // 0: one per core
+  int shard_index = 0, shard_count = 1;    // this run takes the points with index % count == index
+  std::vector<bool> finished;              // by point index, already recorded (resume): not recomputed
+  bool include_timing = true;
+  const std::atomic<bool>* stop = nullptr;  // when set: finish the points in flight, start no more
+  void Validate() const;
+};
+
+struct RunSummary {
+  long planned = 0;   // points of this shard
+  long skipped = 0;   // already finished
+  long done = 0;      // evaluated now
+  long failed = 0;    // of those, not analysed
+  bool interrupted = false;
+  double seconds = 0.0;
+};
+
+// Evaluates the points of the shard not yet finished. `on_point` is called once per point as it
+// finishes, never concurrently; `on_progress` (optional) after each, with the summary so far.
+RunSummary RunStudy(const Study& study, const RunOptions& options,
+                    const std::function<void(const nlohmann::json&)>& on_point,
+                    const std::function<void(const RunSummary&)>& on_progress = {});
+
+}  // namespace galata::study

@@ -1,0 +1,211 @@
+// The sweep's points, one point through the pipeline, and the pool of threads that runs a study.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "galata/core/atmosphere.hpp"
+#include "galata/reporting/json.hpp"
+#include "galata/study/study.hpp"
+
+namespace galata::study {
+
+namespace {
+
+// SplitMix64 (Steele, Lea & Flood 2014): a keyed hash with full avalanche, the source of every
+// random choice of the Latin hypercube, so that a point is computed from its index alone.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t Key(std::uint64_t seed, std::uint64_t axis, std::uint64_t round) {
+  return Mix(Mix(Mix(seed) ^ axis) ^ round);
+}
+
+// A keyed permutation of [0, n) without storing it: a four-round balanced Feistel network on
+// 2b bits (4^b >= n), cycle-walked back into [0, n). Each axis has its own key.
+std::uint64_t Permute(std::uint64_t i, std::uint64_t n, std::uint64_t seed, std::uint64_t axis) {
+  int half = 1;
+  while ((std::uint64_t{1} << (2 * half)) < n) ++half;
+  const std::uint64_t mask = (std::uint64_t{1} << half) - 1;
+  std::uint64_t x = i;
+  do {
+    std::uint64_t left = x >> half, right = x & mask;
+    for (std::uint64_t round = 0; round < 4; ++round) {
+      const std::uint64_t f = Mix(Key(seed, axis, round) ^ right) & mask;
+      const std::uint64_t next = left ^ f;
+      left = right;
+      right = next;
+    }
+    x = (left << half) | right;
+  } while (x >= n);
+  return x;
+}
+
+double Unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }  // [0, 1)
+
+void Assign(StudyPoint& p, SweepVariable v, double value) {
+  switch (v) {
+    case SweepVariable::kAltitude:
+      p.altitude_m = value;
+      break;
+    case SweepVariable::kAirspeed:
+      p.airspeed_m_s = value;
+      break;
+    case SweepVariable::kMach:
+      p.mach = value;
+      p.by_mach = true;
+      break;
+    case SweepVariable::kFlightPathAngle:
+      p.flight_path_angle_rad = value;
+      break;
+    case SweepVariable::kBankAngle:
+      p.bank_rad = value;
+      break;
+  }
+}
+
+bool Sweeps(const Study& s, SweepVariable v) {
+  return std::any_of(s.axes.begin(), s.axes.end(), [&](const SweepAxis& a) { return a.variable == v; });
+}
+
+nlohmann::json Condition(const StudyPoint& p) {
+  nlohmann::json c = {{"altitude_m", p.altitude_m}, {"airspeed_m_s", p.airspeed_m_s},
+                      {"flight_path_angle_rad", p.flight_path_angle_rad}, {"bank_rad", p.bank_rad}};
+  if (p.by_mach) c["mach"] = p.mach;
+  return c;
+}
+
+}  // namespace
+
+std::string PointId(long index) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "p%010ld", index);
+  return buf;
+}
+
+long PointCount(const Study& study) { return study.samples; }
+
+StudyPoint PointAt(const Study& study, long index) {
+  if (index < 0 || index >= study.samples)
+    throw std::out_of_range("PointAt: index " + std::to_string(index) + " outside the study's " + std::to_string(study.samples) + " points");
+  StudyPoint p;
+  p.index = index;
+  p.id = PointId(index);
+  const auto& fc = study.model.flight_condition;
+  p.altitude_m = fc.altitude_m;
+  p.airspeed_m_s = fc.airspeed_m_s;
+  p.flight_path_angle_rad = fc.flight_path_angle_rad;
+  if (study.design == SweepDesign::kGrid) {
+    long rest = index;
+    for (auto a = study.axes.rbegin(); a != study.axes.rend(); ++a) {
+      const long digit = rest % a->count;
+      rest /= a->count;
+      const double t = a->count > 1 ? static_cast<double>(digit) / (a->count - 1) : 0.0;
+      // The ends exactly: from at t = 0, to at t = 1.
+      Assign(p, a->variable, digit == a->count - 1 ? a->to : a->from + (a->to - a->from) * t);
+    }
+  } else {
+    const auto n = static_cast<std::uint64_t>(study.samples);
+    for (std::size_t k = 0; k < study.axes.size(); ++k) {
+      const SweepAxis& a = study.axes[k];
+      const std::uint64_t stratum = Permute(static_cast<std::uint64_t>(index), n, study.seed, k);
+      const double offset = Unit(Mix(Key(study.seed, k, 1000) ^ static_cast<std::uint64_t>(index)));
+      Assign(p, a.variable, a.from + (a.to - a.from) * ((static_cast<double>(stratum) + offset) / static_cast<double>(n)));
+    }
+  }
+  if (p.by_mach) p.airspeed_m_s = p.mach * ussa1976::At(p.altitude_m).speed_of_sound_m_s;
+  return p;
+}
+
+nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing) {
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json record = {{"point_id", point.id}, {"index", point.index}, {"condition", Condition(point)}};
+  try {
+    const bool turn = Sweeps(study, SweepVariable::kBankAngle);
+    TrimProblem problem = TrimProblem::Make(study.model, turn ? Manoeuvre::kTurnByBank : Manoeuvre::kStraight, point.altitude_m,
+                                            point.airspeed_m_s, point.flight_path_angle_rad, turn ? point.bank_rad : 0.0);
+    problem.tolerance = study.trim_tolerance;
+    problem.Validate();
+    const FlightConditionAnalysis r = AnalyseFlightCondition(study.model, problem, study.analyses);
+    nlohmann::json analysis = reporting::ToJson(r, {include_timing});
+    analysis.erase("schema_version");
+    if (analysis.contains("linearization") && analysis["linearization"].is_object()) {
+      analysis["linearization"].erase("A");  // the matrices are the bulk of a record; the
+      analysis["linearization"].erase("B");  // modes and loops carry what a study asks of them
+    }
+    record["status"] = ToString(r.status);
+    record["message"] = r.message;
+    record["analysis"] = std::move(analysis);
+  } catch (const std::invalid_argument& e) {  // the point is not a valid flight condition or loop
+    record["status"] = "refused";
+    record["message"] = e.what();
+  } catch (const std::exception& e) {
+    record["status"] = "error";
+    record["message"] = e.what();
+  }
+  if (include_timing) record["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return record;
+}
+
+void RunOptions::Validate() const {
+  if (threads < 0) throw std::invalid_argument("RunOptions: threads must be 0 (one per core) or positive");
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    throw std::invalid_argument("RunOptions: the shard must be k/N with 1 <= k <= N");
+}
+
+RunSummary RunStudy(const Study& study, const RunOptions& options, const std::function<void(const nlohmann::json&)>& on_point,
+                    const std::function<void(const RunSummary&)>& on_progress) {
+  options.Validate();
+  const auto start = std::chrono::steady_clock::now();
+  RunSummary summary;
+  std::vector<long> todo;
+  for (long i = options.shard_index; i < PointCount(study); i += options.shard_count) {
+    ++summary.planned;
+    if (i < static_cast<long>(options.finished.size()) && options.finished[static_cast<std::size_t>(i)]) ++summary.skipped;
+    else todo.push_back(i);
+  }
+  const int available = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  const int workers = static_cast<int>(std::clamp<long>(std::max(available, 1), 1, std::max<long>(static_cast<long>(todo.size()), 1)));
+  std::atomic<std::size_t> next{0};
+  std::mutex deliver;
+  std::exception_ptr callback_error;
+  auto work = [&] {
+    for (;;) {
+      if (options.stop && options.stop->load()) return;
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo.size()) return;
+      const nlohmann::json record = EvaluatePoint(study, PointAt(study, todo[k]), options.include_timing);
+      const std::lock_guard<std::mutex> lock(deliver);
+      if (callback_error) return;
+      try {
+        on_point(record);
+        ++summary.done;
+        if (record["status"] != "analysed") ++summary.failed;
+        summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (on_progress) on_progress(summary);
+      } catch (...) {
+        callback_error = std::current_exception();  // e.g. the disk is full: stop, lose nothing written
+        return;
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+  }
+  if (callback_error) std::rethrow_exception(callback_error);
+  summary.interrupted = summary.skipped + summary.done < summary.planned;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace galata::study

@@ -1,0 +1,225 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <set>
+
+#include "galata/core/errors.hpp"
+#include "galata/study/records.hpp"
+#include "galata/study/study.hpp"
+#include "galata/testing/matrix_compare.hpp"
+
+namespace galata::study {
+namespace {
+
+const std::string kRoot = galata::testing::SourcePath("");
+
+std::string StudyText(const std::string& sweep, const std::string& extra = "") {
+  return "model: models/nt33a/nt33a-fc1.yaml\n"
+         "sweep:\n" + sweep +
+         "trim: {solver: newton}\n"
+         "analyses:\n"
+         "  per_loop: [margins, disk_margins]\n"
+         "  loops:\n"
+         "    - {name: bank, axis: lateral, inputs: [aileron_rad], outputs: [phi_rad], gain: 0.5}\n" + extra;
+}
+
+const std::string kGrid =
+    "  design: grid\n"
+    "  variables:\n"
+    "    altitude_m: {from: 500, to: 3000, count: 3}\n"
+    "    airspeed_m_s: {from: 70, to: 130, count: 4}\n";
+
+void ExpectRefused(const std::string& text, const std::string& key, const std::string& problem) {
+  try {
+    (void)LoadStudyText(text, "study.yaml", kRoot);
+    FAIL() << "accepted:\n" << text;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    EXPECT_GT(e.line(), 0) << e.what();
+    EXPECT_EQ(e.file(), "study.yaml") << e.what();
+  }
+}
+
+TEST(StudyFile, RefusesWhatIsNotAStudy) {
+  ExpectRefused(StudyText(kGrid, "colour: blue\n"), "colour", "unknown key");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    weight_kg: {from: 1, to: 2, count: 2}\n"), "sweep.variables.weight_kg",
+                "unknown sweep variable");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    altitude_m: {from: 5000, to: 1000, count: 3}\n"),
+                "sweep.variables.altitude_m.to", "must exceed from");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    altitude_m: {from: 1000, to: 2000, count: 1}\n"),
+                "sweep.variables.altitude_m.count", "give from = to");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    bank_deg: {from: 0, to: 90, count: 3}\n"), "sweep.variables.bank_deg.to",
+                "(-85, 85) deg");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    airspeed_m_s: {from: 100, to: 200, count: 2}\n"
+                          "    mach: {from: 0.3, to: 0.5, count: 2}\n"),
+                "sweep.variables.mach", "not both");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    altitude_m: {from: .nan, to: 2000, count: 2}\n"),
+                "sweep.variables.altitude_m.from", "finite");
+  ExpectRefused(StudyText("  design: latin_hypercube\n  seed: 3\n  variables:\n    altitude_m: {from: 0, to: 1000}\n"), "sweep.samples",
+                "missing");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    altitude_m: {from: 0, to: 1000, count: 100000}\n"
+                          "    airspeed_m_s: {from: 100, to: 200, count: 100000}\n"),
+                "sweep.variables.airspeed_m_s.count", "10^9");
+  ExpectRefused(StudyText(kGrid, "").replace(StudyText(kGrid, "").find("gain: 0.5"), 9, "gain: 0.5, colour: 1"),
+                "analyses.loops[1].colour", "unknown key");
+}
+
+TEST(StudySweep, TheGridHasItsEndsExactlyAndItsFirstAxisVariesSlowest) {
+  const Study s = LoadStudyText(StudyText(kGrid), "study.yaml", kRoot);
+  ASSERT_EQ(PointCount(s), 12);
+  const StudyPoint first = PointAt(s, 0), second = PointAt(s, 1), last = PointAt(s, 11);
+  EXPECT_EQ(first.altitude_m, 500.0);
+  EXPECT_EQ(first.airspeed_m_s, 70.0);
+  EXPECT_EQ(second.altitude_m, 500.0);
+  EXPECT_EQ(second.airspeed_m_s, 90.0);
+  EXPECT_EQ(PointAt(s, 4).altitude_m, 1750.0);
+  EXPECT_EQ(last.altitude_m, 3000.0);
+  EXPECT_EQ(last.airspeed_m_s, 130.0);
+  EXPECT_EQ(first.id, "p0000000000");
+  EXPECT_EQ(last.id, "p0000000011");
+  EXPECT_LT(PointId(9), PointId(10));  // ids sort as the indices do
+  EXPECT_THROW(PointAt(s, 12), std::out_of_range);
+}
+
+// A Latin hypercube puts exactly one point in each of the N strata of every axis, and the same
+// seed gives the same points.
+TEST(StudySweep, TheLatinHypercubeFillsEveryStratumOnceOnEveryAxis) {
+  const int n = 97;
+  const std::string lhs = "  design: latin_hypercube\n  samples: 97\n  seed: 11\n  variables:\n"
+                          "    altitude_m: {from: 1000, to: 8000}\n    flight_path_angle_deg: {from: -3, to: 3}\n";
+  const Study s = LoadStudyText(StudyText(lhs), "study.yaml", kRoot);
+  ASSERT_EQ(PointCount(s), n);
+  std::set<int> h, g;
+  for (long i = 0; i < n; ++i) {
+    const StudyPoint p = PointAt(s, i);
+    h.insert(static_cast<int>(std::floor((p.altitude_m - 1000.0) / 7000.0 * n)));
+    g.insert(static_cast<int>(std::floor((p.flight_path_angle_rad * 180.0 / std::numbers::pi + 3.0) / 6.0 * n)));
+    EXPECT_EQ(PointAt(s, i).altitude_m, p.altitude_m);
+  }
+  EXPECT_EQ(h.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(g.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(*h.begin(), 0);
+  EXPECT_EQ(*h.rbegin(), n - 1);
+  // Another seed, other points.
+  const Study other = LoadStudyText(StudyText(lhs).replace(StudyText(lhs).find("seed: 11"), 8, "seed: 12"), "study.yaml", kRoot);
+  EXPECT_NE(PointAt(other, 0).altitude_m, PointAt(s, 0).altitude_m);
+}
+
+std::vector<nlohmann::json> RunAll(const Study& s, RunOptions o) {
+  o.include_timing = false;
+  std::vector<nlohmann::json> out;
+  RunStudy(s, o, [&](const nlohmann::json& r) { out.push_back(r); });
+  return MergeRecords(out, "test");
+}
+
+// The study's records do not depend on the number of threads or on the shard split.
+TEST(StudyRun, RecordsAreTheSameWhateverTheThreadsAndTheShards) {
+  const Study s = LoadStudyText(StudyText(kGrid), "study.yaml", kRoot);
+  RunOptions one;
+  one.threads = 1;
+  const std::vector<nlohmann::json> a = RunAll(s, one);
+  ASSERT_EQ(a.size(), 12u);
+  for (const auto& r : a) {
+    ASSERT_EQ(r["status"], "analysed") << r["point_id"] << " " << r["message"];
+    EXPECT_FALSE(r.contains("seconds"));
+    EXPECT_TRUE(r["analysis"]["loops"][0]["disk_margins"][0]["alpha"].is_number());
+  }
+  RunOptions two;
+  two.threads = 2;
+  const std::vector<nlohmann::json> b = RunAll(s, two);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].dump(), b[i].dump()) << i;
+  std::vector<nlohmann::json> shards;
+  for (int k = 0; k < 3; ++k) {
+    RunOptions o;
+    o.threads = 2;
+    o.shard_index = k;
+    o.shard_count = 3;
+    for (auto& r : RunAll(s, o)) shards.push_back(r);
+  }
+  const std::vector<nlohmann::json> c = MergeRecords(shards, "shards");
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].dump(), c[i].dump()) << i;
+}
+
+// Stopped after three points, then resumed: nothing finished is recomputed and the union is
+// the uninterrupted run. A point that does not trim is a record, not a crash.
+TEST(StudyRun, AStoppedRunResumesWithoutRecomputingAndAFailedPointIsARecord) {
+  const std::string slow = "  design: grid\n  variables:\n    airspeed_m_s: {from: 30, to: 130, count: 6}\n";
+  const Study s = LoadStudyText(StudyText(slow), "study.yaml", kRoot);
+  std::atomic<bool> stop{false};
+  std::vector<nlohmann::json> first;
+  RunOptions o;
+  o.threads = 1;
+  o.include_timing = false;
+  o.stop = &stop;
+  const RunSummary part = RunStudy(s, o, [&](const nlohmann::json& r) {
+    first.push_back(r);
+    if (first.size() == 3) stop = true;
+  });
+  EXPECT_TRUE(part.interrupted);
+  EXPECT_EQ(part.done, 3);
+  RunOptions resume;
+  resume.threads = 2;
+  resume.include_timing = false;
+  resume.finished.assign(static_cast<std::size_t>(PointCount(s)), false);
+  for (const auto& r : first) resume.finished[r["index"].get<std::size_t>()] = true;
+  std::vector<nlohmann::json> rest;
+  const RunSummary done = RunStudy(s, resume, [&](const nlohmann::json& r) { rest.push_back(r); });
+  EXPECT_EQ(done.skipped, 3);
+  EXPECT_EQ(done.done, 3);
+  EXPECT_FALSE(done.interrupted);
+  for (const auto& r : rest) EXPECT_FALSE(resume.finished[r["index"].get<std::size_t>()]);
+  std::vector<nlohmann::json> both = first;
+  both.insert(both.end(), rest.begin(), rest.end());
+  const std::vector<nlohmann::json> merged = MergeRecords(both, "resumed"), full = RunAll(s, RunOptions{});
+  ASSERT_EQ(merged.size(), full.size());
+  for (std::size_t i = 0; i < full.size(); ++i) EXPECT_EQ(merged[i].dump(), full[i].dump());
+  // 30 m/s is far below the NT-33A's stall speed: its record says it did not trim.
+  EXPECT_NE(full[0]["status"], "analysed");
+  EXPECT_FALSE(full[0]["message"].get<std::string>().empty());
+  EXPECT_EQ(full[5]["status"], "analysed");
+}
+
+TEST(StudyRecords, AHalfWrittenLastLineIsDiscardedAndRepairedAndOtherDamageIsRefused) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "galata-study-records";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "records.jsonl").string();
+  const std::string whole = RecordLine({{"point_id", "p0000000000"}, {"x", 1}}) + RecordLine({{"point_id", "p0000000001"}, {"x", 2}});
+  std::ofstream(path, std::ios::binary) << whole << "{\"point_id\": \"p00000";
+  const RecordFile r = ReadRecordFile(path, true);
+  EXPECT_EQ(r.records.size(), 2u);
+  EXPECT_TRUE(r.discarded_partial_line);
+  EXPECT_EQ(std::filesystem::file_size(path), whole.size());
+  EXPECT_FALSE(ReadRecordFile(path, true).discarded_partial_line);
+  std::ofstream(path, std::ios::binary) << RecordLine({{"point_id", "p0000000000"}}) << "garbage\n" << RecordLine({{"point_id", "p1"}});
+  try {
+    (void)ReadRecordFile(path, true);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2) << e.what();
+  }
+  EXPECT_THROW(MergeRecords({{{"point_id", "a"}, {"x", 1}}, {{"point_id", "a"}, {"x", 2}}}, "two"), InputError);
+  // The streaming merge: sorted, each point once, a conflicting duplicate refused.
+  const std::string f1 = (dir / "a.jsonl").string(), f2 = (dir / "b.jsonl").string(), merged = (dir / "m.jsonl").string();
+  std::ofstream(f1, std::ios::binary) << RecordLine({{"point_id", "p2"}, {"x", 2}}) << RecordLine({{"point_id", "p0"}, {"x", 0}});
+  std::ofstream(f2, std::ios::binary) << RecordLine({{"point_id", "p1"}, {"x", 1}}) << RecordLine({{"point_id", "p2"}, {"x", 2}});
+  EXPECT_EQ(WriteSorted({f1, f2}, merged, (dir / "m.csv").string()), 3);
+  std::ifstream m(merged);
+  const std::string text((std::istreambuf_iterator<char>(m)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, RecordLine({{"point_id", "p0"}, {"x", 0}}) + RecordLine({{"point_id", "p1"}, {"x", 1}}) + RecordLine({{"point_id", "p2"}, {"x", 2}}));
+  std::ofstream(f2, std::ios::binary) << RecordLine({{"point_id", "p2"}, {"x", 3}});
+  EXPECT_THROW(WriteSorted({f1, f2}, merged, (dir / "m.csv").string()), InputError);
+  EXPECT_EQ(MergeRecords({{{"point_id", "b"}}, {{"point_id", "a"}}, {{"point_id", "b"}}}, "dup").size(), 2u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace galata::study

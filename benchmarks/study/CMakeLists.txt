@@ -1,0 +1,3 @@
+add_executable(galata_study_benchmarks study_benchmarks.cpp)
+target_link_libraries(galata_study_benchmarks PRIVATE galata::study galata_benchmark_main galata::options)
+target_compile_definitions(galata_study_benchmarks PRIVATE GALATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
