@@ -51,6 +51,46 @@ std::uint64_t Permute(std::uint64_t i, std::uint64_t n, std::uint64_t seed, std:
 
 double Unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }  // [0, 1)
 
+void Assign(StudyPoint& p, SweepVariable v, double value);
+
+// Every derivative a study may scale, by its name in the model file.
+struct NamedDerivative {
+  const char* name;
+  double AerodynamicDerivatives::*field;
+};
+constexpr NamedDerivative kDerivatives[] = {
+    {"CL_ref", &AerodynamicDerivatives::CL_ref},           {"CD_ref", &AerodynamicDerivatives::CD_ref},
+    {"Cm_ref", &AerodynamicDerivatives::Cm_ref},           {"CL_alpha", &AerodynamicDerivatives::CL_alpha},
+    {"CD_alpha", &AerodynamicDerivatives::CD_alpha},       {"Cm_alpha", &AerodynamicDerivatives::Cm_alpha},
+    {"CL_q", &AerodynamicDerivatives::CL_q},               {"Cm_q", &AerodynamicDerivatives::Cm_q},
+    {"CL_alpha_dot", &AerodynamicDerivatives::CL_alpha_dot}, {"Cm_alpha_dot", &AerodynamicDerivatives::Cm_alpha_dot},
+    {"CL_elevator", &AerodynamicDerivatives::CL_elevator}, {"CD_elevator", &AerodynamicDerivatives::CD_elevator},
+    {"Cm_elevator", &AerodynamicDerivatives::Cm_elevator}, {"CY_beta", &AerodynamicDerivatives::CY_beta},
+    {"Cl_beta", &AerodynamicDerivatives::Cl_beta},         {"Cn_beta", &AerodynamicDerivatives::Cn_beta},
+    {"CY_p", &AerodynamicDerivatives::CY_p},               {"Cl_p", &AerodynamicDerivatives::Cl_p},
+    {"Cn_p", &AerodynamicDerivatives::Cn_p},               {"CY_r", &AerodynamicDerivatives::CY_r},
+    {"Cl_r", &AerodynamicDerivatives::Cl_r},               {"Cn_r", &AerodynamicDerivatives::Cn_r},
+    {"CY_aileron", &AerodynamicDerivatives::CY_aileron},   {"Cl_aileron", &AerodynamicDerivatives::Cl_aileron},
+    {"Cn_aileron", &AerodynamicDerivatives::Cn_aileron},   {"CY_rudder", &AerodynamicDerivatives::CY_rudder},
+    {"Cl_rudder", &AerodynamicDerivatives::Cl_rudder},     {"Cn_rudder", &AerodynamicDerivatives::Cn_rudder},
+};
+
+void Assign(StudyPoint& p, const SweepAxis& axis, double value) {
+  switch (axis.variable) {
+    case SweepVariable::kMass:
+      p.mass_kg = value;
+      return;
+    case SweepVariable::kInertiaScale:
+      p.inertia_scale = value;
+      return;
+    case SweepVariable::kDerivativeScale:
+      p.derivative_scales.emplace_back(axis.derivative, value);
+      return;
+    default:
+      Assign(p, axis.variable, value);
+  }
+}
+
 void Assign(StudyPoint& p, SweepVariable v, double value) {
   switch (v) {
     case SweepVariable::kAltitude:
@@ -69,6 +109,8 @@ void Assign(StudyPoint& p, SweepVariable v, double value) {
     case SweepVariable::kBankAngle:
       p.bank_rad = value;
       break;
+    default:
+      break;  // the model parameters: Assign(point, axis, value)
   }
 }
 
@@ -80,10 +122,30 @@ nlohmann::json Condition(const StudyPoint& p) {
   nlohmann::json c = {{"altitude_m", p.altitude_m}, {"airspeed_m_s", p.airspeed_m_s},
                       {"flight_path_angle_rad", p.flight_path_angle_rad}, {"bank_rad", p.bank_rad}};
   if (p.by_mach) c["mach"] = p.mach;
+  if (p.mass_kg) c["mass_kg"] = *p.mass_kg;
+  if (p.inertia_scale) c["inertia_scale"] = *p.inertia_scale;
+  for (const auto& [name, scale] : p.derivative_scales) c["scale_" + name] = scale;
   return c;
 }
 
 }  // namespace
+
+std::vector<std::string> ScalableDerivatives() {
+  std::vector<std::string> out;
+  for (const NamedDerivative& d : kDerivatives) out.emplace_back(d.name);
+  return out;
+}
+
+AircraftModel ModelAt(const Study& study, const StudyPoint& point) {
+  AircraftModel m = study.model;
+  if (point.mass_kg) m.mass.mass_kg = *point.mass_kg;
+  if (point.inertia_scale) m.mass.inertia_kg_m2 *= *point.inertia_scale;
+  for (const auto& [name, scale] : point.derivative_scales)
+    for (const NamedDerivative& d : kDerivatives)
+      if (name == d.name) m.aero.*d.field *= scale;
+  m.Validate();
+  return m;
+}
 
 std::string PointId(long index) {
   char buf[24];
@@ -110,7 +172,7 @@ StudyPoint PointAt(const Study& study, long index) {
       rest /= a->count;
       const double t = a->count > 1 ? static_cast<double>(digit) / (a->count - 1) : 0.0;
       // The ends exactly: from at t = 0, to at t = 1.
-      Assign(p, a->variable, digit == a->count - 1 ? a->to : a->from + (a->to - a->from) * t);
+      Assign(p, *a, digit == a->count - 1 ? a->to : a->from + (a->to - a->from) * t);
     }
   } else {
     const auto n = static_cast<std::uint64_t>(study.samples);
@@ -118,7 +180,7 @@ StudyPoint PointAt(const Study& study, long index) {
       const SweepAxis& a = study.axes[k];
       const std::uint64_t stratum = Permute(static_cast<std::uint64_t>(index), n, study.seed, k);
       const double offset = Unit(Mix(Key(study.seed, k, 1000) ^ static_cast<std::uint64_t>(index)));
-      Assign(p, a.variable, a.from + (a.to - a.from) * ((static_cast<double>(stratum) + offset) / static_cast<double>(n)));
+      Assign(p, a, a.from + (a.to - a.from) * ((static_cast<double>(stratum) + offset) / static_cast<double>(n)));
     }
   }
   if (p.by_mach) p.airspeed_m_s = p.mach * ussa1976::At(p.altitude_m).speed_of_sound_m_s;
@@ -130,11 +192,12 @@ nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool i
   nlohmann::json record = {{"point_id", point.id}, {"index", point.index}, {"condition", Condition(point)}};
   try {
     const bool turn = Sweeps(study, SweepVariable::kBankAngle);
-    TrimProblem problem = TrimProblem::Make(study.model, turn ? Manoeuvre::kTurnByBank : Manoeuvre::kStraight, point.altitude_m,
+    const AircraftModel model = ModelAt(study, point);
+    TrimProblem problem = TrimProblem::Make(model, turn ? Manoeuvre::kTurnByBank : Manoeuvre::kStraight, point.altitude_m,
                                             point.airspeed_m_s, point.flight_path_angle_rad, turn ? point.bank_rad : 0.0);
     problem.tolerance = study.trim_tolerance;
     problem.Validate();
-    const FlightConditionAnalysis r = AnalyseFlightCondition(study.model, problem, study.analyses);
+    const FlightConditionAnalysis r = AnalyseFlightCondition(model, problem, study.analyses);
     nlohmann::json analysis = reporting::ToJson(r, {include_timing});
     analysis.erase("schema_version");
     if (analysis.contains("linearization") && analysis["linearization"].is_object()) {

@@ -1,5 +1,6 @@
 // The study file (study.hpp): strict like every galata loader, with the sweep's units converted
 // here, at the file boundary.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -23,13 +24,14 @@ std::string Resolve(const std::string& base_dir, const std::string& path) {
   return p.is_absolute() ? path : (std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
-const SweepVariable kVariables[] = {SweepVariable::kAltitude, SweepVariable::kAirspeed, SweepVariable::kMach,
-                                    SweepVariable::kFlightPathAngle, SweepVariable::kBankAngle};
+const SweepVariable kVariables[] = {SweepVariable::kAltitude,        SweepVariable::kAirspeed,  SweepVariable::kMach,
+                                    SweepVariable::kFlightPathAngle, SweepVariable::kBankAngle, SweepVariable::kMass,
+                                    SweepVariable::kInertiaScale};
 
 std::string VariableChoices() {
   std::string s;
   for (SweepVariable v : kVariables) s += std::string(s.empty() ? "" : ", ") + FileKey(v);
-  return s;
+  return s + ", or scale_<derivative> (scale_Cm_alpha, ...)";
 }
 
 // The physical range of each variable, in the file's units; a value outside is refused.
@@ -51,6 +53,12 @@ void CheckPhysical(yaml::MapReader& r, const std::string& key, SweepVariable v, 
     case SweepVariable::kBankAngle:
       if (!(std::abs(value) < 85.0)) refuse("must lie within (-85, 85) deg");
       break;
+    case SweepVariable::kMass:
+    case SweepVariable::kInertiaScale:
+      if (!(value > 0.0)) refuse("must be positive");
+      break;
+    case SweepVariable::kDerivativeScale:
+      break;  // a scale may be negative or zero (a derivative switched off or reversed)
   }
 }
 
@@ -77,6 +85,18 @@ void ReadSweep(yaml::MapReader sweep, Study& s) {
         axis.variable = v;
         known = true;
       }
+    if (!known && key.rfind("scale_", 0) == 0) {
+      const std::string name = key.substr(6);
+      const std::vector<std::string> all = ScalableDerivatives();
+      if (std::find(all.begin(), all.end(), name) == all.end()) {
+        std::string list;
+        for (const std::string& d : all) list += (list.empty() ? "" : ", ") + d;
+        vars.Fail(key, "scales no derivative of the model; the derivatives are " + list);
+      }
+      axis.variable = SweepVariable::kDerivativeScale;
+      axis.derivative = name;
+      known = true;
+    }
     if (!known) vars.Fail(key, "unknown sweep variable; choose among " + VariableChoices());
     yaml::MapReader range = vars.Map(key);
     const double from = range.Number("from"), to = range.Number("to");
@@ -185,6 +205,12 @@ const char* FileKey(SweepVariable variable) {
       return "flight_path_angle_deg";
     case SweepVariable::kBankAngle:
       return "bank_deg";
+    case SweepVariable::kMass:
+      return "mass_kg";
+    case SweepVariable::kInertiaScale:
+      return "inertia_scale";
+    case SweepVariable::kDerivativeScale:
+      return "scale_<derivative>";
   }
   return "unknown";
 }

@@ -112,6 +112,39 @@ TEST(StudySweep, TheLatinHypercubeFillsEveryStratumOnceOnEveryAxis) {
   EXPECT_NE(PointAt(other, 0).altitude_m, PointAt(s, 0).altitude_m);
 }
 
+// Model parameters are swept like the condition: a heavier aircraft at the same speed needs
+// more lift, CL = W / (q S), so its trim alpha rises with the mass, by the lift slope.
+TEST(StudySweep, ModelParametersAreSweptAndAppliedToEachPointsModel) {
+  const std::string sweep = "  design: grid\n  variables:\n    mass_kg: {from: 4000, to: 6000, count: 3}\n"
+                            "    scale_Cn_beta: {from: 0.5, to: 1.5, count: 2}\n";
+  const Study s = LoadStudyText(StudyText(sweep), "study.yaml", kRoot);
+  ASSERT_EQ(PointCount(s), 6);
+  const StudyPoint p = PointAt(s, 5);
+  EXPECT_EQ(*p.mass_kg, 6000.0);
+  const AircraftModel m = ModelAt(s, p);
+  EXPECT_EQ(m.mass.mass_kg, 6000.0);
+  EXPECT_EQ(m.aero.Cn_beta, 1.5 * s.model.aero.Cn_beta);
+  EXPECT_EQ(m.aero.Cm_alpha, s.model.aero.Cm_alpha);
+  RunOptions o;
+  o.include_timing = false;
+  std::vector<nlohmann::json> records;
+  RunStudy(s, o, [&](const nlohmann::json& r) { records.push_back(r); });
+  records = MergeRecords(records, "mass");
+  ASSERT_EQ(records.size(), 6u);
+  EXPECT_EQ(records[5]["condition"]["scale_Cn_beta"], 1.5);
+  double previous = -1.0;
+  for (int k : {0, 2, 4}) {
+    ASSERT_EQ(records[k]["status"], "analysed") << records[k]["message"];
+    const double alpha = records[k]["analysis"]["trim"]["alpha_rad"].get<double>();
+    EXPECT_GT(alpha, previous);
+    previous = alpha;
+  }
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    scale_Cx_warp: {from: 0, to: 1, count: 2}\n"),
+                "sweep.variables.scale_Cx_warp", "scales no derivative");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    mass_kg: {from: -1, to: 1, count: 2}\n"), "sweep.variables.mass_kg.from",
+                "must be positive");
+}
+
 std::vector<nlohmann::json> RunAll(const Study& s, RunOptions o) {
   o.include_timing = false;
   std::vector<nlohmann::json> out;

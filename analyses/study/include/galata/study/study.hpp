@@ -8,6 +8,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -22,12 +24,18 @@ enum class SweepDesign { kGrid, kLatinHypercube };
 const char* ToString(SweepDesign design);  // "grid", "latin_hypercube"
 
 // A swept variable; values are SI inside (the file's degrees are converted when it is read).
-enum class SweepVariable { kAltitude, kAirspeed, kMach, kFlightPathAngle, kBankAngle };
-// The file's key: altitude_m, airspeed_m_s, mach, flight_path_angle_deg, bank_deg.
+// The flight condition, or a model parameter: the mass, a scale of the inertia tensor, or a scale
+// of one aerodynamic derivative (`derivative` names it).
+enum class SweepVariable { kAltitude, kAirspeed, kMach, kFlightPathAngle, kBankAngle, kMass, kInertiaScale, kDerivativeScale };
+// The file's key: altitude_m, airspeed_m_s, mach, flight_path_angle_deg, bank_deg, mass_kg,
+// inertia_scale, and scale_<derivative> (scale_Cm_alpha, ...).
 const char* FileKey(SweepVariable variable);
+// The aerodynamic derivatives a study may scale, by name (CL_alpha, Cm_q, Cn_beta, ...).
+std::vector<std::string> ScalableDerivatives();
 
 struct SweepAxis {
   SweepVariable variable = SweepVariable::kAltitude;
+  std::string derivative;  // kDerivativeScale: which one
   double from = 0.0, to = 0.0;  // SI (rad for the angles); from <= to
   int count = 1;                // grid: the number of values, ends included
 };
@@ -56,7 +64,13 @@ struct StudyPoint {
   std::string id;  // "p" and the index in ten digits: sorts as the index does
   double altitude_m = 0.0, airspeed_m_s = 0.0, mach = 0.0, flight_path_angle_rad = 0.0, bank_rad = 0.0;
   bool by_mach = false;  // the airspeed follows from Mach at this altitude
+  // Model parameters of this point (the model's own where not swept).
+  std::optional<double> mass_kg, inertia_scale;
+  std::vector<std::pair<std::string, double>> derivative_scales;
 };
+// The study's model with the point's parameters applied; throws std::invalid_argument when the
+// result is not a physical model (AircraftModel::Validate).
+AircraftModel ModelAt(const Study& study, const StudyPoint& point);
 long PointCount(const Study& study);
 // Deterministic in (study, index): the grid's mixed-radix digits, or the Latin hypercube's
 // strata from a seeded permutation per axis (the same for every thread and every shard).
