@@ -27,6 +27,16 @@ target_link_libraries(galata PRIVATE galata::cli galata::options)
 add_executable(galata-trim src/galata_trim_main.cpp)
 target_link_libraries(galata-trim PRIVATE galata::cli galata::options)
 
+# The design-study runner on MPI ranks (ADR 0015), when MPI is found.
+if(MPI_CXX_FOUND)
+  add_executable(galata-study-mpi src/galata_study_mpi_main.cpp)
+  # MPI first: Ipopt's MUMPS brings its sequential stand-in (/usr/include/mumps_seq/mpi.h,
+  # libmpiseq), whose header must not shadow OpenMPI's nor its symbols bind before OpenMPI's.
+  target_include_directories(galata-study-mpi BEFORE PRIVATE $<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(galata-study-mpi PRIVATE MPI::MPI_CXX galata::study CLI11::CLI11 galata::options)
+  install(TARGETS galata-study-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
 if(GALATA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -13,6 +13,8 @@ find_package(pugixml 1.13 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_LIST_DIR}")
 find_package(KLU REQUIRED)  # cmake/FindKLU.cmake: SuiteSparse's sparse LU
 find_package(Threads REQUIRED)  # the sparse route's frequency workers (std::jthread)
+# OpenMPI: galata-study-mpi, built when MPI is found (scripts/install-deps.sh installs it)
+find_package(MPI COMPONENTS CXX)
 if(GALATA_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -22,6 +22,8 @@ packages=(
   liblapack3 libblas3
   # clang and libFuzzer: the sanitizer build, the tier-2 compiler check and the fuzz targets
   clang-14 libfuzzer-14-dev
+  # OpenMPI: galata-study-mpi and its test under mpirun (design studies, ADR 0015)
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -24,25 +24,6 @@ namespace fs = std::filesystem;
 std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int) { g_stop = true; }
 
-// FNV-1a over the bytes of a file: the study's fingerprint, checked on --resume so that the
-// records of one study are never completed by another.
-std::uint64_t Fingerprint(std::uint64_t h, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char c;
-  while (in.get(c)) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
-}
-
-std::string StudyFingerprint(const study::Study& s) {
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx",
-                static_cast<unsigned long long>(Fingerprint(Fingerprint(0xCBF29CE484222325ULL, s.path), s.model_path)));
-  return buf;
-}
-
 struct Shard {
   int index = 0, count = 1;  // 0-based index
 };
@@ -78,7 +59,7 @@ void WriteText(const fs::path& path, const std::string& text) {
 
 // The manifest beside the records: what study they belong to.
 nlohmann::json Manifest(const study::Study& s, const Shard& shard) {
-  return {{"study", s.path}, {"model", s.model_path}, {"fingerprint", StudyFingerprint(s)}, {"points", study::PointCount(s)},
+  return {{"study", s.path}, {"model", s.model_path}, {"fingerprint", study::Fingerprint(s)}, {"points", study::PointCount(s)},
           {"design", study::ToString(s.design)}, {"shard", std::to_string(shard.index + 1) + "/" + std::to_string(shard.count)}};
 }
 
@@ -136,7 +117,7 @@ Command AttachStudy(CLI::App& parent) {
                 throw UsageError("--output: " + records_path.string() + " already holds records; --resume completes them, or give another folder");
               std::ifstream m(manifest_path);
               const nlohmann::json manifest = nlohmann::json::parse(m, nullptr, false);
-              if (manifest.is_discarded() || !manifest.is_object() || manifest.value("fingerprint", "") != StudyFingerprint(s))
+              if (manifest.is_discarded() || !manifest.is_object() || manifest.value("fingerprint", "") != study::Fingerprint(s))
                 throw UsageError("--resume: the records in " + dir.string() + " are not of this study file and model (" +
                                  manifest_path.string() + " differs); give another --output");
               options.finished.assign(static_cast<std::size_t>(study::PointCount(s)), false);

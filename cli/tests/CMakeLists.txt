@@ -25,3 +25,13 @@ galata_add_test(NAME galata_cli_corpus_tests LABEL integration
 target_include_directories(galata_cli_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/malformed)
 target_compile_definitions(galata_cli_corpus_tests PRIVATE
   GALATA_EXE="$<TARGET_FILE:galata>" GALATA_TRIM_EXE="$<TARGET_FILE:galata-trim>")
+
+# galata-study-mpi under mpirun -n 2 (as root OpenMPI needs the two ALLOW_RUN_AS_ROOT variables,
+# and --oversubscribe on 2 cores): its merged records against the threaded run's.
+if(TARGET galata-study-mpi)
+  find_program(GALATA_MPIRUN NAMES mpirun REQUIRED)
+  add_test(NAME StudyMpi.TwoRanksGiveTheThreadedRunsRecords
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_mpi_test.sh ${GALATA_MPIRUN} $<TARGET_FILE:galata-study-mpi>
+            $<TARGET_FILE:galata> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(StudyMpi.TwoRanksGiveTheThreadedRunsRecords PROPERTIES LABELS integration TIMEOUT 300)
+endif()

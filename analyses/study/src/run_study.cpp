@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -145,6 +146,21 @@ AircraftModel ModelAt(const Study& study, const StudyPoint& point) {
       if (name == d.name) m.aero.*d.field *= scale;
   m.Validate();
   return m;
+}
+
+std::string Fingerprint(const Study& study) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  for (const std::string& path : {study.path, study.model_path}) {
+    std::ifstream in(path, std::ios::binary);
+    char c;
+    while (in.get(c)) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 0x100000001B3ULL;
+    }
+  }
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 std::string PointId(long index) {

@@ -83,6 +83,11 @@ std::string PointId(long index);
 // a programming error escapes as an exception.
 nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing);
 
+// FNV-1a over the bytes of the study file and of the model file, in hex: what a folder's
+// manifest (study.json) records, so that --resume never completes one study's records with
+// another's.
+std::string Fingerprint(const Study& study);
+
 struct RunOptions {
   int threads = 0;                         // 0: one per core
   int shard_index = 0, shard_count = 1;    // this run takes the points with index % count == index
