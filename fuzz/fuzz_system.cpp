@@ -38,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string comment(reinterpret_cast<const char*>(data), std::min<std::size_t>(size, 64));
   return galata::fuzz::FuzzLoader(data, size, galata::LoadSystemText, [&](const galata::StateSpace& s) {
     s.Validate();  // sizes and finiteness
-    galata::fuzz::Require(s.num_states() > 0 && s.num_inputs() > 0 && s.num_outputs() > 0, "a system has states, inputs and outputs");
+    // A static gain (D alone) has no states; every system has inputs and outputs.
+    galata::fuzz::Require(s.num_states() >= 0 && s.num_inputs() > 0 && s.num_outputs() > 0, "a system has inputs and outputs");
+    if (s.num_states() == 0) galata::fuzz::Require(s.A.size() == 0 && s.B.rows() == 0 && s.C.cols() == 0, "a static gain is D alone");
     if (s.is_discrete())
       galata::fuzz::Require(std::isfinite(std::numbers::pi / s.sample_time_s), "the Nyquist frequency pi/Ts is finite");
     // What the writer writes, the loader reads back exactly, whatever the names and the comment
@@ -50,9 +52,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const std::exception& e) {
       galata::fuzz::Finding(std::string("the written system file is refused: ") + e.what() + "\n" + text);
     }
-    auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {  // an empty matrix has no data pointer
       return a.rows() == b.rows() && a.cols() == b.cols() &&
-             std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+             (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
     };
     galata::fuzz::Require(same(r.A, s.A) && same(r.B, s.B) && same(r.C, s.C) && same(r.D, s.D) &&
                               r.sample_time_s == s.sample_time_s && r.states == s.states && r.inputs == s.inputs &&

@@ -81,7 +81,8 @@ Command AttachStudy(CLI::App& parent) {
   run->add_option("--study", *study_path, "Study file (YAML)")->required();
   run->add_option("--output", *output, "Folder for the records (records*.jsonl), the summary CSV and the manifest")->required();
   run->add_option("--threads", *threads, "Worker threads (0: one per core)")->check(CLI::Range(0, 4096))->capture_default_str();
-  run->add_option("--shard", *shard_text, "Run shard k of N: the points whose index is k-1 modulo N")->capture_default_str();
+  run->add_option("--shard", *shard_text, "Run shard k of N: the points (under continuation, the lines) whose index is k-1 modulo N")
+      ->capture_default_str();
   run->add_flag("--resume", *resume, "Complete the records already in --output, recomputing no finished point");
   auto* merge = app->add_subcommand("merge", "Merge the records of several runs or shards, sorted by point_id");
   auto inputs = std::make_shared<std::vector<std::string>>();
@@ -120,14 +121,12 @@ Command AttachStudy(CLI::App& parent) {
               if (manifest.is_discarded() || !manifest.is_object() || manifest.value("fingerprint", "") != study::Fingerprint(s))
                 throw UsageError("--resume: the records in " + dir.string() + " are not of this study file and model (" +
                                  manifest_path.string() + " differs); give another --output");
-              options.finished.assign(static_cast<std::size_t>(study::PointCount(s)), false);
-              const study::RecordScan scan = study::ScanRecordFile(records_path.string(), true, [&](const nlohmann::json& r, std::uint64_t, std::size_t) {
-                const nlohmann::json& index = r.contains("index") ? r["index"] : nlohmann::json();
-                if (!index.is_number_unsigned() || index.get<long>() >= study::PointCount(s) || r["point_id"] != study::PointId(index.get<long>()))
-                  throw InputError(records_path.string(), 0, r["point_id"].get<std::string>(), "is not a point of this study");
-                options.finished[index.get<std::size_t>()] = true;
-              });
+              const study::RecordScan scan =
+                  study::ScanRecordFile(records_path.string(), true, [](const nlohmann::json&, std::uint64_t, std::size_t) {});
               if (scan.discarded_partial_line) std::cerr << "galata study: discarded the half-written last line of " << records_path.string() << "\n";
+              study::ResumeState state = study::ReadResumeState(s, {records_path.string()});
+              options.finished = std::move(state.finished);
+              options.recorded_trim = std::move(state.recorded_trim);
             } else {
               fs::create_directories(dir);
               WriteText(manifest_path, Manifest(s, shard).dump(2) + "\n");

@@ -1,5 +1,5 @@
 // galata-study-mpi: `galata study run` on MPI ranks (ADR 0015). Rank 0 hands out chunks of
-// points on request and works on points itself between requests; every rank appends its own
+// points (under continuation, of lines) on request and works on them itself between requests; every rank appends its own
 // records file (records-rank-R-of-N.jsonl, flushed per point), so `galata study merge` of the
 // folder gives the same records as a threaded run. One thread per rank: start more ranks.
 #include <mpi.h>
@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -49,19 +50,6 @@ bool ParseShard(const std::string& text, int& index, int& count) {
   } catch (const std::exception&) {
     return false;
   }
-}
-
-// The records of this study already in the folder's files (every rank's, from any earlier run).
-std::vector<bool> Finished(const st::Study& s, const fs::path& dir) {
-  std::vector<bool> done(static_cast<std::size_t>(st::PointCount(s)), false);
-  for (const std::string& f : st::RecordFilesIn(dir.string()))
-    st::ScanRecordFile(f, false, [&](const nlohmann::json& r, std::uint64_t, std::size_t) {
-      const nlohmann::json& index = r.contains("index") ? r["index"] : nlohmann::json();
-      if (!index.is_number_unsigned() || index.get<long>() >= st::PointCount(s) || r["point_id"] != st::PointId(index.get<long>()))
-        throw galata::InputError(f, 0, r["point_id"].get<std::string>(), "is not a point of this study");
-      done[index.get<std::size_t>()] = true;
-    });
-  return done;
 }
 
 int Run(const Options& o, int rank, int size) {
@@ -104,29 +92,48 @@ int Run(const Options& o, int rank, int size) {
   if (file == nullptr) throw std::runtime_error("cannot append to " + mine.string());
   std::signal(SIGINT, OnStop);
   std::signal(SIGTERM, OnStop);
+  // Every rank reads what is already recorded (the folder is shared), so that any rank can run
+  // any unit: a point, or under continuation a line whose points run in order.
+  st::ResumeState state;
+  try {
+    state = st::ReadResumeState(s, st::RecordFilesIn(dir.string()));
+  } catch (const std::exception& e) {  // the same on every rank; they stop together
+    if (rank == 0) std::cerr << "galata-study-mpi: " << e.what() << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  const bool continuation = s.trim_start == st::TrimStart::kContinuation;
+  const long per_unit = continuation ? st::PointsPerLine(s) : 1;
+  auto finished = [&](long i) { return state.finished[static_cast<std::size_t>(i)]; };
   long done = 0, failed = 0;
-  auto evaluate = [&](long index) {
-    const nlohmann::json record = st::EvaluatePoint(s, st::PointAt(s, index), !o.omit_timing);
-    const std::string line = st::RecordLine(record);
-    if (std::fwrite(line.data(), 1, line.size(), file) != line.size() || std::fflush(file) != 0)
-      throw std::runtime_error("cannot write " + mine.string());
-    ++done;
-    if (record["status"] != "analysed") ++failed;
+  auto run_unit = [&](long u) {
+    std::optional<st::TrimState> previous;
+    for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
+      if (finished(i)) {
+        const auto recorded = state.recorded_trim.find(i);
+        previous = recorded != state.recorded_trim.end() ? std::optional<st::TrimState>(recorded->second) : std::nullopt;
+        continue;
+      }
+      if (g_stop) return;
+      const nlohmann::json record = st::EvaluatePoint(s, st::PointAt(s, i), !o.omit_timing, continuation && previous ? &*previous : nullptr);
+      previous = st::RecordedTrim(record);
+      const std::string line = st::RecordLine(record);
+      if (std::fwrite(line.data(), 1, line.size(), file) != line.size() || std::fflush(file) != 0)
+        throw std::runtime_error("cannot write " + mine.string());
+      ++done;
+      if (record["status"] != "analysed") ++failed;
+    }
   };
   long planned = 0, skipped = 0;
   if (rank == 0) {
-    std::vector<bool> finished;
-    try {
-      finished = Finished(s, dir);
-    } catch (const std::exception& e) {  // the other ranks are waiting for chunks: stop them all
-      std::cerr << "galata-study-mpi: " << e.what() << "\n";
-      MPI_Abort(MPI_COMM_WORLD, 2);
-    }
-    std::vector<long> todo;
-    for (long i = shard_index; i < st::PointCount(s); i += shard_count) {
-      ++planned;
-      if (finished[static_cast<std::size_t>(i)]) ++skipped;
-      else todo.push_back(i);
+    std::vector<long> todo;  // units of this shard with an unfinished point
+    for (long u = shard_index; u < st::PointCount(s) / per_unit; u += shard_count) {
+      bool open = false;
+      for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
+        ++planned;
+        if (finished(i)) ++skipped;
+        else open = true;
+      }
+      if (open) todo.push_back(u);
     }
     const std::size_t chunk = std::clamp<std::size_t>(todo.size() / (static_cast<std::size_t>(size) * 16), 1, 64);
     std::size_t next = 0;
@@ -148,16 +155,16 @@ int Run(const Options& o, int rank, int size) {
         return true;
       }
       const std::size_t end = g_stop ? next : std::min(todo.size(), next + chunk);
-      const std::vector<long> points(todo.begin() + static_cast<long>(next), todo.begin() + static_cast<long>(end));
+      const std::vector<long> units(todo.begin() + static_cast<long>(next), todo.begin() + static_cast<long>(end));
       next = end;
-      MPI_Send(points.data(), static_cast<int>(points.size()), MPI_LONG, status.MPI_SOURCE, kChunk, MPI_COMM_WORLD);
-      if (points.empty()) --active;
+      MPI_Send(units.data(), static_cast<int>(units.size()), MPI_LONG, status.MPI_SOURCE, kChunk, MPI_COMM_WORLD);
+      if (units.empty()) --active;
       return true;
     };
     while (next < todo.size() && !g_stop) {
       while (serve(false)) {
       }
-      if (next < todo.size() && !g_stop) evaluate(todo[next++]);
+      if (next < todo.size() && !g_stop) run_unit(todo[next++]);
     }
     while (active > 0) serve(true);
   } else {
@@ -172,10 +179,10 @@ int Run(const Options& o, int rank, int size) {
       MPI_Probe(0, kChunk, MPI_COMM_WORLD, &status);
       int count = 0;
       MPI_Get_count(&status, MPI_LONG, &count);
-      std::vector<long> points(static_cast<std::size_t>(count));
-      MPI_Recv(points.data(), count, MPI_LONG, 0, kChunk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (points.empty()) break;
-      for (long i : points) evaluate(i);
+      std::vector<long> units(static_cast<std::size_t>(count));
+      MPI_Recv(units.data(), count, MPI_LONG, 0, kChunk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (units.empty()) break;
+      for (long u : units) run_unit(u);
     }
   }
   std::fclose(file);

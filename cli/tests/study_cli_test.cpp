@@ -20,12 +20,12 @@ std::string Slurp(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string StudyFile(const std::string& name, int altitudes, int airspeeds) {
+std::string StudyFile(const std::string& name, int altitudes, int airspeeds, const std::string& start = "cold") {
   return WriteInput(name, "model: " + galata::testing::SourcePath("models/nt33a/nt33a-fc1.yaml") +
                               "\nsweep:\n  design: grid\n  variables:\n"
                               "    altitude_m: {from: 0, to: 6000, count: " + std::to_string(altitudes) + "}\n"
                               "    airspeed_m_s: {from: 40, to: 160, count: " + std::to_string(airspeeds) + "}\n"
-                              "trim: {solver: newton}\n"
+                              "trim: {solver: newton, start: " + start + "}\n"
                               "analyses:\n  per_loop: [margins, disk_margins]\n  loops:\n"
                               "    - {name: bank, axis: lateral, inputs: [aileron_rad], outputs: [phi_rad], gain: 0.5}\n");
 }
@@ -78,10 +78,14 @@ TEST(CliStudy, RecordsAreBitIdenticalWhateverTheThreadsAndTheShards) {
 }
 
 // kill -9 in the middle of a run loses at most the points in flight; --resume completes the study
-// without recomputing a finished point, even after a half-written last line.
-TEST(CliStudy, AKilledRunResumesToTheUninterruptedRecords) {
-  const std::string study = StudyFile("kill-study.yaml", 20, 100);
-  const fs::path full = Fresh("study-full"), killed = Fresh("study-killed");
+// without recomputing a finished point, even after a half-written last line; under continuation
+// too, where a resumed line starts from its last recorded trim.
+class CliStudyKilled : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliStudyKilled, AKilledRunResumesToTheUninterruptedRecords) {
+  const std::string start = GetParam();
+  const std::string study = StudyFile("kill-study-" + start + ".yaml", 20, 100, start);
+  const fs::path full = Fresh("study-full-" + start), killed = Fresh("study-killed-" + start);
   ASSERT_EQ(RunCommand(Galata() + " --omit-timing study run --study " + study + " --output " + full.string()).code, 0);
   (void)RunCommand("timeout -s KILL 0.4 " + Galata() + " --omit-timing study run --study " + study + " --output " + killed.string());
   const std::string partial = Slurp(killed / "records.jsonl");
@@ -94,11 +98,13 @@ TEST(CliStudy, AKilledRunResumesToTheUninterruptedRecords) {
   EXPECT_NE(resumed.err.find("discarded the half-written last line"), std::string::npos) << resumed.err;
   const long before = std::count(partial.begin(), partial.end(), '\n');
   EXPECT_NE(resumed.out.find(std::to_string(before) + " already recorded"), std::string::npos) << resumed.out;
-  EXPECT_EQ(Merged({killed}, "merged-killed"), Merged({full}, "merged-full"));
+  EXPECT_EQ(Merged({killed}, "merged-killed-" + start), Merged({full}, "merged-full-" + start));
   // Another study's records are not completed.
   const std::string other = StudyFile("other-study.yaml", 20, 99);
   ExpectUsageError(Galata() + " study run --study " + other + " --output " + killed.string() + " --resume", "not of this study");
 }
+
+INSTANTIATE_TEST_SUITE_P(Starts, CliStudyKilled, ::testing::Values("cold", "continuation"));
 
 TEST(CliStudy, RefusesWhatIsNotAStudyBeforeAnyWork) {
   const std::string bad = WriteInput("bad-study.yaml", "model: nowhere.yaml\n");
@@ -109,13 +115,14 @@ TEST(CliStudy, RefusesWhatIsNotAStudyBeforeAnyWork) {
   ExpectUsageError(Galata() + " study merge " + Fresh("nothing-here").string() + " --output " + Fresh("m").string(), "not a folder");
 }
 
-// The shipped envelope study (10,000 points) runs; one shard of it here.
+// The shipped envelope study (10,000 points, trimmed by continuation) runs; one shard of it here.
 TEST(CliStudy, TheShippedEnvelopeStudyRuns) {
   const fs::path out = Fresh("envelope");
   const Output o = RunCommand(Galata() + " study run --study " + galata::testing::SourcePath("examples/studies/nt33a-envelope-study.yaml") +
                               " --output " + out.string() + " --shard 7/40");
   ASSERT_EQ(o.code, 0) << o.err;
-  EXPECT_NE(o.out.find("250 points in this shard"), std::string::npos) << o.out;
+  // Under continuation a shard takes whole lines: lines 6, 46 and 86 of the 100, 300 points.
+  EXPECT_NE(o.out.find("300 points in this shard"), std::string::npos) << o.out;
 }
 
 }  // namespace

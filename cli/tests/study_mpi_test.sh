@@ -37,4 +37,12 @@ fi
 grep -q "already holds records" "$work/err"
 "$mpirun" -n 2 --oversubscribe "$mpi" --omit-timing --study "$work/study.yaml" --output "$work/mpi" --resume > "$work/again.out"
 grep -q "0 run now, 300 already recorded" "$work/again.out" || { cat "$work/again.out"; exit 1; }
-echo "galata-study-mpi: 2 ranks gave the threaded run's records"
+# continuation: ranks get whole lines, and still give the threaded run's records
+sed -i 's/trim: {solver: newton}/trim: {solver: newton, start: continuation}/' "$work/study.yaml"
+"$galata" --omit-timing study run --study "$work/study.yaml" --output "$work/threads-c" --threads 2 > /dev/null
+"$mpirun" -n 2 --oversubscribe "$mpi" --omit-timing --study "$work/study.yaml" --output "$work/mpi-c" > /dev/null
+"$galata" study merge "$work/threads-c" --output "$work/m-threads-c" > /dev/null
+"$galata" study merge "$work/mpi-c" --output "$work/m-mpi-c" > /dev/null
+cmp "$work/m-threads-c/records.jsonl" "$work/m-mpi-c/records.jsonl"
+grep -q '"trim_start":"continuation"' "$work/m-mpi-c/records.jsonl"
+echo "galata-study-mpi: 2 ranks gave the threaded run's records, cold and under continuation"

@@ -11,6 +11,7 @@ sweep:
     airspeed_m_s: {from: 40, to: 160, count: 100}
 trim:
   solver: newton
+  start: continuation   # each point of a line starts from the previous point's trim (ADR 0015)
 analyses:
   linearization: autodiff
   per_loop: [margins, disk_margins]

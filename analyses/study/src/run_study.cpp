@@ -6,11 +6,14 @@
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "galata/core/atmosphere.hpp"
+#include "galata/core/errors.hpp"
 #include "galata/reporting/json.hpp"
+#include "galata/study/records.hpp"
 #include "galata/study/study.hpp"
 
 namespace galata::study {
@@ -203,7 +206,26 @@ StudyPoint PointAt(const Study& study, long index) {
   return p;
 }
 
-nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing) {
+const char* ToString(TrimStart start) { return start == TrimStart::kCold ? "cold" : "continuation"; }
+
+long PointsPerLine(const Study& study) {
+  return study.design == SweepDesign::kGrid && !study.axes.empty() ? study.axes.back().count : 1;
+}
+
+long LineOf(const Study& study, long index) { return index / PointsPerLine(study); }
+
+std::optional<TrimState> RecordedTrim(const nlohmann::json& record) {
+  if (!record.contains("trim_z") || !record["trim_z"].is_array() || record["trim_z"].size() != kNumTrimVariables) return std::nullopt;
+  TrimState z{};
+  for (int i = 0; i < kNumTrimVariables; ++i) {
+    const nlohmann::json& v = record["trim_z"][static_cast<std::size_t>(i)];
+    if (!v.is_number()) return std::nullopt;
+    z[static_cast<std::size_t>(i)] = v.get<double>();
+  }
+  return z;
+}
+
+nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing, const TrimState* warm_start) {
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json record = {{"point_id", point.id}, {"index", point.index}, {"condition", Condition(point)}};
   try {
@@ -213,7 +235,25 @@ nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool i
                                             point.airspeed_m_s, point.flight_path_angle_rad, turn ? point.bank_rad : 0.0);
     problem.tolerance = study.trim_tolerance;
     problem.Validate();
-    const FlightConditionAnalysis r = AnalyseFlightCondition(model, problem, study.analyses);
+    FlightConditionAnalysis r;
+    std::string started = "cold";
+    if (warm_start != nullptr) {
+      TrimProblem warm = problem;
+      for (int i = 0; i < kNumTrimVariables; ++i) {
+        TrimVariableSpec& v = warm.variables[static_cast<std::size_t>(i)];
+        if (v.free) v.value = std::clamp((*warm_start)[static_cast<std::size_t>(i)], v.lower, v.upper);
+      }
+      r = AnalyseFlightCondition(model, warm, study.analyses);
+      started = "continuation";
+      if (r.status == PointStatus::kNotTrimmed) {  // the neighbour's trim led nowhere: the default start
+        r = AnalyseFlightCondition(model, problem, study.analyses);
+        started = "continuation_then_cold";
+      }
+    } else {
+      r = AnalyseFlightCondition(model, problem, study.analyses);
+    }
+    record["trim_start"] = started;
+    if (r.trim.point) record["trim_z"] = r.trim.point->z;
     nlohmann::json analysis = reporting::ToJson(r, {include_timing});
     analysis.erase("schema_version");
     if (analysis.contains("linearization") && analysis["linearization"].is_object()) {
@@ -240,39 +280,91 @@ void RunOptions::Validate() const {
     throw std::invalid_argument("RunOptions: the shard must be k/N with 1 <= k <= N");
 }
 
+ResumeState ReadResumeState(const Study& study, const std::vector<std::string>& files) {
+  ResumeState out;
+  const long n = PointCount(study);
+  out.finished.assign(static_cast<std::size_t>(n), false);
+  auto index_of = [&](const std::string& file, const nlohmann::json& r) {
+    const nlohmann::json& index = r.contains("index") ? r["index"] : nlohmann::json();
+    if (!index.is_number_unsigned() || index.get<long>() >= n || r["point_id"] != PointId(index.get<long>()))
+      throw InputError(file, 0, r["point_id"].get<std::string>(), "is not a point of this study");
+    return index.get<long>();
+  };
+  for (const std::string& f : files)
+    ScanRecordFile(f, false, [&](const nlohmann::json& r, std::uint64_t, std::size_t) {
+      out.finished[static_cast<std::size_t>(index_of(f, r))] = true;
+      ++out.records;
+    });
+  if (study.trim_start != TrimStart::kContinuation) return out;
+  const long per_line = PointsPerLine(study);
+  for (const std::string& f : files)
+    ScanRecordFile(f, false, [&](const nlohmann::json& r, std::uint64_t, std::size_t) {
+      const long i = index_of(f, r);
+      if ((i + 1) % per_line == 0 || out.finished[static_cast<std::size_t>(i + 1)]) return;
+      if (const std::optional<TrimState> z = RecordedTrim(r)) out.recorded_trim[i] = *z;
+    });
+  return out;
+}
+
 RunSummary RunStudy(const Study& study, const RunOptions& options, const std::function<void(const nlohmann::json&)>& on_point,
                     const std::function<void(const RunSummary&)>& on_progress) {
   options.Validate();
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;
-  std::vector<long> todo;
-  for (long i = options.shard_index; i < PointCount(study); i += options.shard_count) {
-    ++summary.planned;
-    if (i < static_cast<long>(options.finished.size()) && options.finished[static_cast<std::size_t>(i)]) ++summary.skipped;
-    else todo.push_back(i);
+  auto finished = [&](long i) { return i < static_cast<long>(options.finished.size()) && options.finished[static_cast<std::size_t>(i)]; };
+  // Work units: single points, or (continuation) whole lines whose points run in order.
+  const bool continuation = study.trim_start == TrimStart::kContinuation;
+  const long per_unit = continuation ? PointsPerLine(study) : 1;
+  const long units = PointCount(study) / per_unit;
+  std::vector<long> todo;  // units with an unfinished point
+  for (long u = options.shard_index; u < units; u += options.shard_count) {
+    bool open = false;
+    for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
+      ++summary.planned;
+      if (finished(i)) ++summary.skipped;
+      else open = true;
+    }
+    if (open) todo.push_back(u);
   }
   const int available = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   const int workers = static_cast<int>(std::clamp<long>(std::max(available, 1), 1, std::max<long>(static_cast<long>(todo.size()), 1)));
   std::atomic<std::size_t> next{0};
   std::mutex deliver;
   std::exception_ptr callback_error;
+  std::atomic<bool> failed_callback{false};
+  auto deliver_record = [&](const nlohmann::json& record) {
+    const std::lock_guard<std::mutex> lock(deliver);
+    if (callback_error) return false;
+    try {
+      on_point(record);
+      ++summary.done;
+      if (record["status"] != "analysed") ++summary.failed;
+      summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (on_progress) on_progress(summary);
+      return true;
+    } catch (...) {
+      callback_error = std::current_exception();  // e.g. the disk is full: stop, lose nothing written
+      failed_callback = true;
+      return false;
+    }
+  };
   auto work = [&] {
     for (;;) {
-      if (options.stop && options.stop->load()) return;
+      if ((options.stop && options.stop->load()) || failed_callback) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
-      const nlohmann::json record = EvaluatePoint(study, PointAt(study, todo[k]), options.include_timing);
-      const std::lock_guard<std::mutex> lock(deliver);
-      if (callback_error) return;
-      try {
-        on_point(record);
-        ++summary.done;
-        if (record["status"] != "analysed") ++summary.failed;
-        summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (on_progress) on_progress(summary);
-      } catch (...) {
-        callback_error = std::current_exception();  // e.g. the disk is full: stop, lose nothing written
-        return;
+      std::optional<TrimState> previous;
+      for (long i = todo[k] * per_unit; i < (todo[k] + 1) * per_unit; ++i) {
+        if (finished(i)) {
+          const auto recorded = options.recorded_trim.find(i);
+          previous = recorded != options.recorded_trim.end() ? std::optional<TrimState>(recorded->second) : std::nullopt;
+          continue;
+        }
+        if (i > todo[k] * per_unit && ((options.stop && options.stop->load()) || failed_callback)) return;
+        const nlohmann::json record =
+            EvaluatePoint(study, PointAt(study, i), options.include_timing, continuation && previous ? &*previous : nullptr);
+        previous = RecordedTrim(record);
+        if (!deliver_record(record)) return;
       }
     }
   };

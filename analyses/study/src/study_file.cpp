@@ -182,6 +182,11 @@ Study Read(const YAML::Node& node, const std::string& path, const std::string& b
   const std::string solver = trim.Choice("solver", {"newton", "ceres", "ipopt"});
   s.analyses.solver = ParseSolverId(solver);
   if (trim.Has("tolerance")) s.trim_tolerance = trim.PositiveNumber("tolerance");
+  if (trim.Has("start")) {
+    s.trim_start = trim.Choice("start", {"cold", "continuation"}) == "continuation" ? TrimStart::kContinuation : TrimStart::kCold;
+    if (s.trim_start == TrimStart::kContinuation && s.design != SweepDesign::kGrid)
+      trim.Fail("start", "continuation follows a grid's lines; a Latin hypercube has none (use cold)");
+  }
   trim.Finish();
   if (root.Has("analyses")) ReadAnalyses(root.Map("analyses"), s);
   root.Finish();

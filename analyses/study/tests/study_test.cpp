@@ -221,6 +221,92 @@ TEST(StudyRun, AStoppedRunResumesWithoutRecomputingAndAFailedPointIsARecord) {
   EXPECT_EQ(full[5]["status"], "analysed");
 }
 
+// Continuation trims each line's points in order from the previous point's trim. It falls back
+// to the default start, so every point that trims cold trims warm too, at the same root; the
+// records do not depend on threads, line shards or an interruption and resume.
+TEST(StudyRun, ContinuationTrimsEveryColdPointAtTheSameRootAndIsDeterministic) {
+  const std::string sweep = "  design: grid\n  variables:\n    altitude_m: {from: 0, to: 6000, count: 4}\n"
+                            "    airspeed_m_s: {from: 40, to: 160, count: 13}\n";
+  const Study cold = LoadStudyText(StudyText(sweep), "study.yaml", kRoot);
+  const std::string warm_text = StudyText(sweep).replace(StudyText(sweep).find("trim: {solver: newton}"), 22,
+                                                         "trim: {solver: newton, start: continuation}");
+  const Study warm = LoadStudyText(warm_text, "study.yaml", kRoot);
+  ASSERT_EQ(warm.trim_start, TrimStart::kContinuation);
+  EXPECT_EQ(PointsPerLine(warm), 13);
+  EXPECT_EQ(LineOf(warm, 25), 1);
+  RunOptions one;
+  one.threads = 1;
+  const std::vector<nlohmann::json> c = RunAll(cold, one), w = RunAll(warm, one);
+  ASSERT_EQ(c.size(), 52u);
+  ASSERT_EQ(w.size(), 52u);
+  int cold_ok = 0, warm_ok = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c[i]["trim_start"], "cold");
+    if (i % 13 == 0) EXPECT_EQ(w[i]["trim_start"], "cold") << i;  // the first point of a line
+    cold_ok += c[i]["status"] == "analysed";
+    warm_ok += w[i]["status"] == "analysed";
+    if (c[i]["status"] != "analysed") continue;
+    ASSERT_EQ(w[i]["status"], "analysed") << i;
+    EXPECT_NEAR(w[i]["analysis"]["trim"]["alpha_rad"].get<double>(), c[i]["analysis"]["trim"]["alpha_rad"].get<double>(), 1e-9) << i;
+  }
+  EXPECT_GE(warm_ok, cold_ok);
+  int warm_started = 0;
+  for (const auto& r : w) warm_started += r["trim_start"] != "cold";
+  EXPECT_GT(warm_started, 30);
+  // Threads and line shards.
+  RunOptions two;
+  two.threads = 2;
+  const std::vector<nlohmann::json> w2 = RunAll(warm, two);
+  std::vector<nlohmann::json> shards;
+  for (int k = 0; k < 3; ++k) {
+    RunOptions o;
+    o.shard_index = k;
+    o.shard_count = 3;
+    for (auto& r : RunAll(warm, o)) shards.push_back(r);
+  }
+  const std::vector<nlohmann::json> w3 = MergeRecords(shards, "shards");
+  ASSERT_EQ(w2.size(), w.size());
+  ASSERT_EQ(w3.size(), w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    EXPECT_EQ(w2[i].dump(), w[i].dump()) << i;
+    EXPECT_EQ(w3[i].dump(), w[i].dump()) << i;
+  }
+  // Stopped mid-line, written to a file, resumed from it: the uninterrupted records.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "galata-study-continuation";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "records.jsonl").string();
+  std::filesystem::remove(file);
+  std::atomic<bool> stop{false};
+  RunOptions part = one;
+  part.include_timing = false;
+  part.stop = &stop;
+  {
+    std::ofstream out(file, std::ios::binary);
+    int n = 0;
+    RunStudy(warm, part, [&](const nlohmann::json& r) {
+      out << RecordLine(r);
+      if (++n == 20) stop = true;  // the eighth point of the second line
+    });
+  }
+  const ResumeState state = ReadResumeState(warm, {file});
+  EXPECT_EQ(state.records, 20);
+  EXPECT_EQ(state.recorded_trim.count(19), 1u);  // the trim the twenty-first point starts from
+  RunOptions resume = two;
+  resume.include_timing = false;
+  resume.finished = state.finished;
+  resume.recorded_trim = state.recorded_trim;
+  std::vector<nlohmann::json> all = ReadRecordFile(file, false).records;
+  RunStudy(warm, resume, [&](const nlohmann::json& r) { all.push_back(r); });
+  const std::vector<nlohmann::json> resumed = MergeRecords(all, "resumed");
+  ASSERT_EQ(resumed.size(), w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_EQ(resumed[i].dump(), w[i].dump()) << i;
+  std::filesystem::remove_all(dir);
+  // A Latin hypercube has no lines to follow.
+  std::string lhs = StudyText("  design: latin_hypercube\n  samples: 5\n  seed: 1\n  variables:\n    altitude_m: {from: 0, to: 10}\n");
+  lhs.replace(lhs.find("trim: {solver: newton}"), 22, "trim: {solver: newton, start: continuation}");
+  ExpectRefused(lhs, "trim.start", "a Latin hypercube has none");
+}
+
 TEST(StudyRecords, AHalfWrittenLastLineIsDiscardedAndRepairedAndOtherDamageIsRefused) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "galata-study-records";
   std::filesystem::create_directories(dir);

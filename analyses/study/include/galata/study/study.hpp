@@ -5,7 +5,9 @@
 // threads and hands each finished point's record to a callback, one at a time. A record is a JSON
 // object keyed by a deterministic point_id (the sweep index), so records from any number of
 // threads, shards or interrupted runs sort into the same list.
+#include <array>
 #include <atomic>
+#include <map>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -40,6 +42,16 @@ struct SweepAxis {
   int count = 1;                // grid: the number of values, ends included
 };
 
+// Where each point's trim starts. kContinuation (grids only): the points of a line (all the
+// axes but the last fixed) are trimmed in order, each from the previous point's trim when that
+// one trimmed, and from the model's default start again if that fails; a line is one task, so
+// the records stay the same for any threads, shards (shards then split by line) or resumes.
+enum class TrimStart { kCold, kContinuation };
+const char* ToString(TrimStart start);  // "cold", "continuation"
+
+// The ten trim variables of a trimmed point (TrimPoint::z), the start a neighbour warm-starts from.
+using TrimState = std::array<double, kNumTrimVariables>;
+
 struct Study {
   std::string path;        // the study file, as given
   std::string model_path;  // resolved against the study file's folder
@@ -49,6 +61,7 @@ struct Study {
   long samples = 0;             // Latin hypercube: the number of points
   std::uint64_t seed = 1;       // Latin hypercube
   double trim_tolerance = 1e-9;
+  TrimStart trim_start = TrimStart::kCold;
   PointAnalysisOptions analyses;
 };
 
@@ -78,10 +91,18 @@ StudyPoint PointAt(const Study& study, long index);
 std::string PointId(long index);
 
 // The point through the pipeline, as the record written for it: point_id, index, the condition
-// (SI), status ("analysed" or why not) and the analysis (reporting::ToJson of the point, without
-// the linearisation's matrices). A point that fails is a record with its status and reason; only
-// a programming error escapes as an exception.
-nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing);
+// (SI), status ("analysed" or why not), the analysis (reporting::ToJson of the point, without
+// the linearisation's matrices), trim_start (cold, continuation, or continuation_then_cold when
+// the warm start failed) and trim_z (the trim variables, when it trimmed). A point that fails is
+// a record with its status and reason; only a programming error escapes as an exception.
+nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool include_timing,
+                             const TrimState* warm_start = nullptr);
+// The trim variables a record holds (trim_z), when it trimmed.
+std::optional<TrimState> RecordedTrim(const nlohmann::json& record);
+
+// Continuation's lines: the points that share every axis but the last (a grid's rows).
+long PointsPerLine(const Study& study);
+long LineOf(const Study& study, long index);
 
 // FNV-1a over the bytes of the study file and of the model file, in hex: what a folder's
 // manifest (study.json) records, so that --resume never completes one study's records with
@@ -90,12 +111,26 @@ std::string Fingerprint(const Study& study);
 
 struct RunOptions {
   int threads = 0;                         // 0: one per core
-  int shard_index = 0, shard_count = 1;    // this run takes the points with index % count == index
+  // This run takes the points with index % count == shard_index; under continuation, the lines.
+  int shard_index = 0, shard_count = 1;
   std::vector<bool> finished;              // by point index, already recorded (resume): not recomputed
+  // Continuation and resume: the recorded trim of each finished point whose successor in its
+  // line is not finished (RecordedTrim of its record), the start that successor takes.
+  std::map<long, TrimState> recorded_trim;
   bool include_timing = true;
   const std::atomic<bool>* stop = nullptr;  // when set: finish the points in flight, start no more
   void Validate() const;
 };
+
+// What a resumed run needs from the records already written: the finished points and, under
+// continuation, the recorded trim of each finished point whose successor in its line is not.
+// Reads `files` twice; throws InputError for a record that is not a point of this study.
+struct ResumeState {
+  std::vector<bool> finished;
+  std::map<long, TrimState> recorded_trim;
+  long records = 0;
+};
+ResumeState ReadResumeState(const Study& study, const std::vector<std::string>& record_files);
 
 struct RunSummary {
   long planned = 0;   // points of this shard
