@@ -26,15 +26,21 @@ namespace {
 using galata::StateSpace;
 namespace rb = galata::robustness;
 
+// An n x n matrix of normal(0, 1/n) entries shifted so that its rightmost eigenvalue is at -0.05.
+Eigen::MatrixXd RandomStableA(int n, std::mt19937& gen, std::normal_distribution<double>& normal) {
+  Eigen::MatrixXd a(n, n);
+  for (int i = 0; i < n * n; ++i) a.data()[i] = normal(gen) / std::sqrt(static_cast<double>(n));
+  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+  a.diagonal().array() -= e.real().maxCoeff() + 0.05;
+  return a;
+}
+
 // Random A (fixed seed) shifted so that its rightmost eigenvalue is at -0.05.
 StateSpace RandomStable(int n, unsigned seed) {
   std::mt19937 gen(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   StateSpace s;
-  s.A.resize(n, n);
-  for (int i = 0; i < n * n; ++i) s.A.data()[i] = normal(gen) / std::sqrt(static_cast<double>(n));
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(s.A, false).eigenvalues();
-  s.A.diagonal().array() -= e.real().maxCoeff() + 0.05;
+  s.A = RandomStableA(n, gen, normal);
   s.B.resize(n, 1);
   s.C.resize(1, n);
   for (int i = 0; i < n; ++i) {
@@ -51,10 +57,7 @@ StateSpace RandomStableMimo(int n, int m, int p, unsigned seed) {
   std::mt19937 gen(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   StateSpace s;
-  s.A.resize(n, n);
-  for (int i = 0; i < n * n; ++i) s.A.data()[i] = normal(gen) / std::sqrt(static_cast<double>(n));
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(s.A, false).eigenvalues();
-  s.A.diagonal().array() -= e.real().maxCoeff() + 0.05;
+  s.A = RandomStableA(n, gen, normal);
   s.B.resize(n, m);
   s.C.resize(p, n);
   for (int i = 0; i < n * m; ++i) s.B.data()[i] = normal(gen);

@@ -24,29 +24,7 @@ namespace fs = std::filesystem;
 std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int) { g_stop = true; }
 
-struct Shard {
-  int index = 0, count = 1;  // 0-based index
-};
-
-Shard ParseShard(const std::string& text) {
-  const std::size_t slash = text.find('/');
-  Shard s;
-  try {
-    std::size_t used = 0;
-    if (slash == std::string::npos) throw std::invalid_argument("");
-    const int k = std::stoi(text.substr(0, slash), &used);
-    if (used != slash) throw std::invalid_argument("");
-    const int n = std::stoi(text.substr(slash + 1), &used);
-    if (used != text.size() - slash - 1 || k < 1 || n < 1 || k > n) throw std::invalid_argument("");
-    s.index = k - 1;
-    s.count = n;
-  } catch (const std::exception&) {
-    throw UsageError("--shard '" + text + "': expected k/N with 1 <= k <= N (a Slurm array task: k = task + 1)");
-  }
-  return s;
-}
-
-std::string RecordFileName(const Shard& s) {
+std::string RecordFileName(const study::Shard& s) {
   return s.count == 1 ? "records.jsonl"
                       : "records-" + std::to_string(s.index + 1) + "-of-" + std::to_string(s.count) + ".jsonl";
 }
@@ -55,12 +33,6 @@ void WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-// The manifest beside the records: what study they belong to.
-nlohmann::json Manifest(const study::Study& s, const Shard& shard) {
-  return {{"study", s.path}, {"model", s.model_path}, {"fingerprint", study::Fingerprint(s)}, {"points", study::PointCount(s)},
-          {"design", study::ToString(s.design)}, {"shard", std::to_string(shard.index + 1) + "/" + std::to_string(shard.count)}};
 }
 
 void Progress(const study::RunSummary& r) {
@@ -104,7 +76,7 @@ Command AttachStudy(CLI::App& parent) {
               return kExitSuccess;
             }
             const study::Study s = study::LoadStudyFile(*study_path);
-            const Shard shard = ParseShard(*shard_text);
+            const study::Shard shard = study::ParseShard(*shard_text);
             const fs::path dir(*output);
             const fs::path records_path = dir / RecordFileName(shard), manifest_path = dir / "study.json";
             study::RunOptions options;
@@ -116,9 +88,7 @@ Command AttachStudy(CLI::App& parent) {
             if (fs::exists(records_path)) {
               if (!*resume)
                 throw UsageError("--output: " + records_path.string() + " already holds records; --resume completes them, or give another folder");
-              std::ifstream m(manifest_path);
-              const nlohmann::json manifest = nlohmann::json::parse(m, nullptr, false);
-              if (manifest.is_discarded() || !manifest.is_object() || manifest.value("fingerprint", "") != study::Fingerprint(s))
+              if (!study::IsManifestOf(manifest_path.string(), s))
                 throw UsageError("--resume: the records in " + dir.string() + " are not of this study file and model (" +
                                  manifest_path.string() + " differs); give another --output");
               const study::RecordScan scan =
@@ -129,7 +99,7 @@ Command AttachStudy(CLI::App& parent) {
               options.recorded_trim = std::move(state.recorded_trim);
             } else {
               fs::create_directories(dir);
-              WriteText(manifest_path, Manifest(s, shard).dump(2) + "\n");
+              WriteText(manifest_path, study::Manifest(s, *shard_text).dump(2) + "\n");
             }
             std::FILE* file = std::fopen(records_path.string().c_str(), "ab");
             if (file == nullptr) throw UsageError("--output: cannot append to " + records_path.string());

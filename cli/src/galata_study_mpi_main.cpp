@@ -36,26 +36,10 @@ struct Options {
   bool resume = false, omit_timing = false;
 };
 
-// k/N as (k - 1, N); false when malformed.
-bool ParseShard(const std::string& text, int& index, int& count) {
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) return false;
-  try {
-    std::size_t a = 0, b = 0;
-    const int k = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
-    if (a != slash || b != text.size() - slash - 1 || k < 1 || n < 1 || k > n) return false;
-    index = k - 1;
-    count = n;
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 int Run(const Options& o, int rank, int size) {
   const st::Study s = st::LoadStudyFile(o.study);
-  int shard_index = 0, shard_count = 1;
-  if (!ParseShard(o.shard, shard_index, shard_count)) throw std::invalid_argument("--shard '" + o.shard + "': expected k/N with 1 <= k <= N");
+  const st::Shard shard = st::ParseShard(o.shard);
+  const int shard_index = shard.index, shard_count = shard.count;
   if (o.threads != 1) throw std::invalid_argument("--threads: galata-study-mpi runs one thread per rank; start more ranks instead");
   const fs::path dir(o.output);
   const std::string tag = shard_count == 1 ? "" : "shard-" + std::to_string(shard_index + 1) + "-of-" + std::to_string(shard_count) + "-";
@@ -68,16 +52,10 @@ int Run(const Options& o, int rank, int size) {
     if (has && !o.resume) {
       verdict = 1;
     } else if (has) {
-      std::ifstream m(manifest_path);
-      const nlohmann::json manifest = nlohmann::json::parse(m, nullptr, false);
-      if (manifest.is_discarded() || !manifest.is_object() || manifest.value("fingerprint", "") != st::Fingerprint(s)) verdict = 2;
+      if (!st::IsManifestOf(manifest_path.string(), s)) verdict = 2;
     } else {
       fs::create_directories(dir);
-      std::ofstream(manifest_path) << nlohmann::json({{"study", s.path}, {"model", s.model_path}, {"fingerprint", st::Fingerprint(s)},
-                                                      {"points", st::PointCount(s)}, {"design", st::ToString(s.design)},
-                                                      {"shard", o.shard}, {"ranks", size}})
-                                          .dump(2)
-                                   << "\n";
+      std::ofstream(manifest_path) << st::Manifest(s, o.shard, size).dump(2) << "\n";
     }
   }
   MPI_Bcast(&verdict, 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -101,40 +79,20 @@ int Run(const Options& o, int rank, int size) {
     if (rank == 0) std::cerr << "galata-study-mpi: " << e.what() << "\n";
     MPI_Abort(MPI_COMM_WORLD, 2);
   }
-  const bool continuation = s.trim_start == st::TrimStart::kContinuation;
-  const long per_unit = continuation ? st::PointsPerLine(s) : 1;
-  auto finished = [&](long i) { return state.finished[static_cast<std::size_t>(i)]; };
   long done = 0, failed = 0;
   auto run_unit = [&](long u) {
-    std::optional<st::TrimState> previous;
-    for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
-      if (finished(i)) {
-        const auto recorded = state.recorded_trim.find(i);
-        previous = recorded != state.recorded_trim.end() ? std::optional<st::TrimState>(recorded->second) : std::nullopt;
-        continue;
-      }
-      if (g_stop) return;
-      const nlohmann::json record = st::EvaluatePoint(s, st::PointAt(s, i), !o.omit_timing, continuation && previous ? &*previous : nullptr);
-      previous = st::RecordedTrim(record);
+    st::RunUnit(s, u, state.finished, state.recorded_trim, !o.omit_timing, &g_stop, [&](const nlohmann::json& record) {
       const std::string line = st::RecordLine(record);
       if (std::fwrite(line.data(), 1, line.size(), file) != line.size() || std::fflush(file) != 0)
         throw std::runtime_error("cannot write " + mine.string());
       ++done;
       if (record["status"] != "analysed") ++failed;
-    }
+      return true;
+    });
   };
   long planned = 0, skipped = 0;
   if (rank == 0) {
-    std::vector<long> todo;  // units of this shard with an unfinished point
-    for (long u = shard_index; u < st::PointCount(s) / per_unit; u += shard_count) {
-      bool open = false;
-      for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
-        ++planned;
-        if (finished(i)) ++skipped;
-        else open = true;
-      }
-      if (open) todo.push_back(u);
-    }
+    const std::vector<long> todo = st::OpenUnits(s, state.finished, shard_index, shard_count, planned, skipped);
     const std::size_t chunk = std::clamp<std::size_t>(todo.size() / (static_cast<std::size_t>(size) * 16), 1, 64);
     std::size_t next = 0;
     int active = size - 1;

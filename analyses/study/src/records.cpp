@@ -62,15 +62,6 @@ std::vector<std::string> RecordFilesIn(const std::string& folder) {
   return files;
 }
 
-std::vector<nlohmann::json> ReadRecordFolder(const std::string& folder) {
-  std::vector<nlohmann::json> all;
-  for (const std::string& f : RecordFilesIn(folder)) {
-    RecordFile r = ReadRecordFile(f, false);
-    for (auto& j : r.records) all.push_back(std::move(j));
-  }
-  return MergeRecords(std::move(all), folder);
-}
-
 std::string RecordLine(const nlohmann::json& record) { return record.dump() + "\n"; }
 
 std::vector<std::string> SummaryLoops(const nlohmann::json& record) {
@@ -121,15 +112,6 @@ std::string SummaryRow(const nlohmann::json& r, const std::vector<std::string>& 
     row.push_back(least);
   }
   return reporting::CsvRow(row);
-}
-
-std::string SummaryCsv(const std::vector<nlohmann::json>& records) {
-  std::vector<std::string> loops;
-  for (const nlohmann::json& r : records)
-    if (!(loops = SummaryLoops(r)).empty()) break;
-  std::string out = SummaryHeader(loops);
-  for (const nlohmann::json& r : records) out += SummaryRow(r, loops);
-  return out;
 }
 
 RecordScan ScanRecordFile(const std::string& path, bool repair, const RecordVisitor& visit) {

@@ -306,26 +306,85 @@ ResumeState ReadResumeState(const Study& study, const std::vector<std::string>& 
   return out;
 }
 
+nlohmann::json Manifest(const Study& study, const std::string& shard, int ranks) {
+  return {{"study", study.path},         {"model", study.model_path},         {"fingerprint", Fingerprint(study)},
+          {"points", PointCount(study)}, {"design", ToString(study.design)}, {"shard", shard},
+          {"ranks", ranks}};
+}
+
+bool IsManifestOf(const std::string& path, const Study& study) {
+  std::ifstream in(path);
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  return !m.is_discarded() && m.is_object() && m.value("fingerprint", "") == Fingerprint(study);
+}
+
+Shard ParseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  Shard s;
+  try {
+    std::size_t used = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    const int k = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("");
+    const int n = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1 || k < 1 || n < 1 || k > n) throw std::invalid_argument("");
+    s.index = k - 1;
+    s.count = n;
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard '" + text + "': expected k/N with 1 <= k <= N (a Slurm array task: k = task + 1)");
+  }
+  return s;
+}
+
+namespace {
+bool IsFinished(const std::vector<bool>& finished, long i) {
+  return i < static_cast<long>(finished.size()) && finished[static_cast<std::size_t>(i)];
+}
+}  // namespace
+
+long PointsPerUnit(const Study& study) { return study.trim_start == TrimStart::kContinuation ? PointsPerLine(study) : 1; }
+
+std::vector<long> OpenUnits(const Study& study, const std::vector<bool>& finished, int shard_index, int shard_count,
+                            long& planned, long& skipped) {
+  const long per_unit = PointsPerUnit(study);
+  std::vector<long> open_units;
+  for (long u = shard_index; u < PointCount(study) / per_unit; u += shard_count) {
+    bool open = false;
+    for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
+      ++planned;
+      if (IsFinished(finished, i)) ++skipped;
+      else open = true;
+    }
+    if (open) open_units.push_back(u);
+  }
+  return open_units;
+}
+
+void RunUnit(const Study& study, long unit, const std::vector<bool>& finished, const std::map<long, TrimState>& recorded_trim,
+             bool include_timing, const std::atomic<bool>* stop, const std::function<bool(const nlohmann::json&)>& deliver) {
+  const bool continuation = study.trim_start == TrimStart::kContinuation;
+  const long per_unit = PointsPerUnit(study);
+  std::optional<TrimState> previous;
+  for (long i = unit * per_unit; i < (unit + 1) * per_unit; ++i) {
+    if (IsFinished(finished, i)) {
+      const auto recorded = recorded_trim.find(i);
+      previous = recorded != recorded_trim.end() ? std::optional<TrimState>(recorded->second) : std::nullopt;
+      continue;
+    }
+    if (i > unit * per_unit && stop && stop->load()) return;
+    const nlohmann::json record = EvaluatePoint(study, PointAt(study, i), include_timing, continuation && previous ? &*previous : nullptr);
+    previous = RecordedTrim(record);
+    if (!deliver(record)) return;
+  }
+}
+
 RunSummary RunStudy(const Study& study, const RunOptions& options, const std::function<void(const nlohmann::json&)>& on_point,
                     const std::function<void(const RunSummary&)>& on_progress) {
   options.Validate();
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;
-  auto finished = [&](long i) { return i < static_cast<long>(options.finished.size()) && options.finished[static_cast<std::size_t>(i)]; };
-  // Work units: single points, or (continuation) whole lines whose points run in order.
-  const bool continuation = study.trim_start == TrimStart::kContinuation;
-  const long per_unit = continuation ? PointsPerLine(study) : 1;
-  const long units = PointCount(study) / per_unit;
-  std::vector<long> todo;  // units with an unfinished point
-  for (long u = options.shard_index; u < units; u += options.shard_count) {
-    bool open = false;
-    for (long i = u * per_unit; i < (u + 1) * per_unit; ++i) {
-      ++summary.planned;
-      if (finished(i)) ++summary.skipped;
-      else open = true;
-    }
-    if (open) todo.push_back(u);
-  }
+  const std::vector<long> todo =
+      OpenUnits(study, options.finished, options.shard_index, options.shard_count, summary.planned, summary.skipped);
   const int available = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   const int workers = static_cast<int>(std::clamp<long>(std::max(available, 1), 1, std::max<long>(static_cast<long>(todo.size()), 1)));
   std::atomic<std::size_t> next{0};
@@ -353,19 +412,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options, const std::fu
       if ((options.stop && options.stop->load()) || failed_callback) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
-      std::optional<TrimState> previous;
-      for (long i = todo[k] * per_unit; i < (todo[k] + 1) * per_unit; ++i) {
-        if (finished(i)) {
-          const auto recorded = options.recorded_trim.find(i);
-          previous = recorded != options.recorded_trim.end() ? std::optional<TrimState>(recorded->second) : std::nullopt;
-          continue;
-        }
-        if (i > todo[k] * per_unit && ((options.stop && options.stop->load()) || failed_callback)) return;
-        const nlohmann::json record =
-            EvaluatePoint(study, PointAt(study, i), options.include_timing, continuation && previous ? &*previous : nullptr);
-        previous = RecordedTrim(record);
-        if (!deliver_record(record)) return;
-      }
+      RunUnit(study, todo[k], options.finished, options.recorded_trim, options.include_timing, options.stop, deliver_record);
     }
   };
   {

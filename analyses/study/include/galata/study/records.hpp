@@ -25,10 +25,6 @@ RecordFile ReadRecordFile(const std::string& path, bool repair);
 // The *.jsonl files in `folder`, sorted by name; InputError when it is not a folder.
 std::vector<std::string> RecordFilesIn(const std::string& folder);
 
-// Every *.jsonl file in `folder`, merged; throws InputError for a point recorded twice with
-// different contents (identical duplicates are kept once).
-std::vector<nlohmann::json> ReadRecordFolder(const std::string& folder);
-
 // Sorted by point_id, one point once; throws InputError naming the id recorded twice differently.
 std::vector<nlohmann::json> MergeRecords(std::vector<nlohmann::json> records, const std::string& where);
 
@@ -49,10 +45,5 @@ long WriteSorted(const std::vector<std::string>& files, const std::string& recor
 
 // One line per record, compact, '\n'-terminated.
 std::string RecordLine(const nlohmann::json& record);
-
-// The CSV summary: point_id, the condition, status, trim alpha, theta and controls, and per loop
-// its governing gain and phase margins and its (least) disk margin alpha. Columns from the first
-// record's loops; an absent or non-finite value is empty.
-std::string SummaryCsv(const std::vector<nlohmann::json>& sorted_records);
 
 }  // namespace galata::study

@@ -109,6 +109,30 @@ long LineOf(const Study& study, long index);
 // another's.
 std::string Fingerprint(const Study& study);
 
+// The folder manifest (study.json): the study, its model, their fingerprint, the points, the
+// design, the shard ("k/N") and the ranks. IsManifestOf: the file at `path` is a manifest of this
+// study (same fingerprint).
+nlohmann::json Manifest(const Study& study, const std::string& shard, int ranks = 1);
+bool IsManifestOf(const std::string& path, const Study& study);
+
+// "k/N" (1 <= k <= N) as a 0-based index and a count; throws std::invalid_argument naming --shard.
+struct Shard {
+  int index = 0, count = 1;
+};
+Shard ParseShard(const std::string& text);
+
+// Work units: single points, or under continuation whole lines, whose points run in order.
+long PointsPerUnit(const Study& study);
+// The units of a shard that hold an unfinished point; counts the shard's points into `planned`
+// and the finished ones into `skipped`.
+std::vector<long> OpenUnits(const Study& study, const std::vector<bool>& finished, int shard_index, int shard_count,
+                            long& planned, long& skipped);
+// Runs the unfinished points of `unit` in order, each record handed to `deliver`; under
+// continuation each point starts from its predecessor's trim (recorded_trim when the predecessor
+// was finished before). Stops before a point when `stop` is set or `deliver` returns false.
+void RunUnit(const Study& study, long unit, const std::vector<bool>& finished, const std::map<long, TrimState>& recorded_trim,
+             bool include_timing, const std::atomic<bool>* stop, const std::function<bool(const nlohmann::json&)>& deliver);
+
 struct RunOptions {
   int threads = 0;                         // 0: one per core
   // This run takes the points with index % count == shard_index; under continuation, the lines.
