@@ -24,6 +24,11 @@ packages=(
   clang-14 libfuzzer-14-dev
   # OpenMPI: galata-study-mpi and its test under mpirun (design studies, ADR 0015)
   libopenmpi-dev openmpi-bin
+  # headless Chromium: the test of `galata study report` loads the page and checks the rendered
+  # DOM and a screenshot (design studies, ADR 0015)
+  chromium
+  # zlib: the same test decodes Chromium's PNG screenshot (libopenmpi-dev pulls it in as well)
+  zlib1g-dev
 )
 
 missing=()

@@ -116,6 +116,12 @@ LoopAnalysis AnalyseLoop(const LoopDeclaration& declaration, const StateSpace& l
     else a.notes.push_back("sensitivity peaks not computed: S = (I + L)^-1 needs a square loop, this one is " + shape);
   }
   if (options.hinf_norm) a.hinf_norm = robustness::HinfNorm(loop);
+  if (options.multiloop_disk_margin) {
+    MultiloopDiskMarginOptions m;
+    m.skew = options.disk_skew;
+    if (square && !siso) a.multiloop_disk_margin = MultiloopDiskMargin(loop, m);
+    else a.notes.push_back("multiloop disk margin not computed: it needs a square loop of two channels or more, this one is " + shape);
+  }
   return a;
 }
 

@@ -1,4 +1,4 @@
-// galata study run | merge: a design study swept through the point pipeline on every core,
+// galata study run | merge | report: a design study swept through the point pipeline on every core,
 // its records appended and flushed as points finish, resumable after any interruption.
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 
 #include "capabilities.hpp"
 #include "galata/study/records.hpp"
+#include "galata/study/report.hpp"
 #include "galata/study/study.hpp"
 
 namespace galata::cli {
@@ -43,7 +44,7 @@ void Progress(const study::RunSummary& r) {
 }
 
 Command AttachStudy(CLI::App& parent) {
-  auto* app = parent.add_subcommand("study", "Design studies: sweep an envelope through the point pipeline (run, merge)");
+  auto* app = parent.add_subcommand("study", "Design studies: sweep an envelope through the point pipeline (run, merge, report)");
   auto* run = app->add_subcommand("run", "Run (or --resume) a study file's points into --output; records appended as points finish");
   auto study_path = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
@@ -61,8 +62,22 @@ Command AttachStudy(CLI::App& parent) {
   auto merged = std::make_shared<std::string>();
   merge->add_option("folders", *inputs, "Folders of records")->required();
   merge->add_option("--output", *merged, "Folder for the merged records.jsonl and summary.csv")->required();
+  auto* report = app->add_subcommand("report", "Write a self-contained HTML page of a study folder: envelope maps and the failures");
+  auto report_dir = std::make_shared<std::string>();
+  auto report_out = std::make_shared<std::string>();
+  report->add_option("folder", *report_dir, "Folder of records (a study run's --output, or a merge's)")->required();
+  report->add_option("--output", *report_out, "The HTML file (default: FOLDER/report.html)");
   app->require_subcommand(1);
   return {app, [=](std::ostream& out) {
+            if (report->parsed()) {
+              const std::string html = report_out->empty() ? (fs::path(*report_dir) / "report.html").string() : *report_out;
+              const study::ReportSummary r = study::WriteStudyReport(*report_dir, html);
+              out << "report: " << html << " (" << r.points << " points, " << r.analysed << " analysed, " << r.failed
+                  << " not analysed; " << r.maps.size() << " maps";
+              for (std::size_t k = 0; k < r.axes.size(); ++k) out << (k == 0 ? " over " : " x ") << r.axes[k];
+              out << ")\n";
+              return kExitSuccess;
+            }
             if (merge->parsed()) {
               std::vector<std::string> files;
               for (const std::string& f : *inputs)

@@ -15,6 +15,11 @@ target_compile_definitions(galata_cli_integration_tests PRIVATE
   GALATA_EXAMPLES_DIR="$<TARGET_FILE_DIR:nt33a_lateral_mimo>")
 add_dependencies(galata_cli_integration_tests nt33a_trim_and_linearise nt33a_bank_loop_margins
                  nt33a_lateral_mimo)
+# galata study report in headless Chromium; the screenshot is decoded with zlib (zlib1g-dev).
+find_package(ZLIB REQUIRED)
+galata_add_test(NAME galata_cli_report_tests LABEL integration
+  SOURCES study_report_test.cpp
+  LIBS galata::cli_test_support ZLIB::ZLIB)
 galata_add_test(NAME galata_cli_unit_tests LABEL unit
   SOURCES capabilities_test.cpp
   LIBS galata::cli)

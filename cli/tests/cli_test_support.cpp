@@ -1,5 +1,6 @@
 #include "cli_test_support.hpp"
 
+#include <iterator>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -142,6 +143,11 @@ OutputComparison CompareFigures(const std::string& a, const std::string& b, doub
     }
   }
   return out;
+}
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 }  // namespace galata::cli::testing

@@ -25,6 +25,7 @@ std::string Model();  // the NT-33A model file of the source tree
 void ExpectUsageError(const std::string& command, const std::string& message);
 
 std::string WriteInput(const std::string& name, const std::string& text);
+std::string ReadText(const std::filesystem::path& path);  // the whole file, bytes as they are
 nlohmann::json RunJson(const std::string& command);  // expects exit 0
 // Splits CSV text (RFC 4180 quoting) into rows of fields.
 std::vector<std::vector<std::string>> ParseCsv(const std::string& text);

@@ -15,11 +15,6 @@ namespace {
 using namespace galata::cli::testing;
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 std::string StudyFile(const std::string& name, int altitudes, int airspeeds, const std::string& start = "cold") {
   return WriteInput(name, "model: " + galata::testing::SourcePath("models/nt33a/nt33a-fc1.yaml") +
                               "\nsweep:\n  design: grid\n  variables:\n"
@@ -38,7 +33,7 @@ std::string Merged(const std::vector<fs::path>& folders, const std::string& name
   for (const auto& f : folders) cmd += " " + f.string();
   const Output o = RunCommand(cmd + " --output " + out.string());
   EXPECT_EQ(o.code, 0) << o.err;
-  return Slurp(out / "records.jsonl");
+  return ReadText(out / "records.jsonl");
 }
 
 fs::path Fresh(const std::string& name) {
@@ -63,7 +58,7 @@ TEST(CliStudy, RecordsAreBitIdenticalWhateverTheThreadsAndTheShards) {
   EXPECT_EQ(Merged({a, b}, "merged-ab"), reference);
   // The summary: a header and one row per point; a point that did not trim (160 m/s is beyond
   // what the NT-33A's thrust holds) has its status and no margin, an analysed one its margin.
-  const auto csv = ParseCsv(Slurp(one / "summary.csv"));
+  const auto csv = ParseCsv(ReadText(one / "summary.csv"));
   ASSERT_EQ(csv.size(), 61u);
   const std::size_t status = Column(csv[0], "status"), alpha = Column(csv[0], "bank.disk_margin_alpha");
   int analysed = 0, failed = 0;
@@ -88,7 +83,7 @@ TEST_P(CliStudyKilled, AKilledRunResumesToTheUninterruptedRecords) {
   const fs::path full = Fresh("study-full-" + start), killed = Fresh("study-killed-" + start);
   ASSERT_EQ(RunCommand(Galata() + " --omit-timing study run --study " + study + " --output " + full.string()).code, 0);
   (void)RunCommand("timeout -s KILL 0.4 " + Galata() + " --omit-timing study run --study " + study + " --output " + killed.string());
-  const std::string partial = Slurp(killed / "records.jsonl");
+  const std::string partial = ReadText(killed / "records.jsonl");
   std::ofstream(killed / "records.jsonl", std::ios::app | std::ios::binary) << "{\"point_id\": \"p00";  // as if cut mid-write
   const Output again = RunCommand(Galata() + " --omit-timing study run --study " + study + " --output " + killed.string());
   EXPECT_EQ(again.code, 2) << "existing records need --resume";
@@ -123,6 +118,41 @@ TEST(CliStudy, TheShippedEnvelopeStudyRuns) {
   ASSERT_EQ(o.code, 0) << o.err;
   // Under continuation a shard takes whole lines: lines 6, 46 and 86 of the 100, 300 points.
   EXPECT_NE(o.out.find("300 points in this shard"), std::string::npos) << o.out;
+}
+
+// The shipped centre-of-mass study: gain sets, the multiloop disk margin and a simulation per
+// point, and its report.
+TEST(CliStudy, TheShippedCentreOfMassStudyRunsAndReports) {
+  const fs::path out = Fresh("centre-of-mass");
+  const Output o = RunCommand(Galata() + " --omit-timing study run --study " +
+                              galata::testing::SourcePath("examples/studies/nt33a-centre-of-mass-study.yaml") + " --output " + out.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("81 points in this shard, 81 run now"), std::string::npos) << o.out;
+  const auto csv = ParseCsv(ReadText(out / "summary.csv"));
+  ASSERT_EQ(csv.size(), 82u);
+  const std::size_t cm = Column(csv[0], "center_of_mass_aft_mac"), status = Column(csv[0], "simulation.status"),
+                    alpha = Column(csv[0], "simulation.max_alpha_deg");
+  (void)Column(csv[0], "bank@firm.disk_margin_alpha");
+  (void)Column(csv[0], "lateral@soft.disk_margin_alpha");
+  long flown = 0;
+  for (std::size_t r = 1; r < csv.size(); ++r) {
+    EXPECT_FALSE(csv[r][cm].empty());
+    if (csv[r][status] == "completed") {
+      ++flown;
+      EXPECT_FALSE(csv[r][alpha].empty());
+    }
+  }
+  EXPECT_GT(flown, 40);
+  std::ifstream in(out / "records.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const nlohmann::json first = nlohmann::json::parse(line);
+  ASSERT_EQ(first["status"], "analysed") << first["message"];
+  EXPECT_EQ(first["analysis"]["loops"][3]["name"], "lateral@firm");
+  EXPECT_EQ(first["analysis"]["loops"][3]["multiloop_disk_margin"]["status"], "converged");
+  const Output report = RunCommand(Galata() + " study report " + out.string());
+  ASSERT_EQ(report.code, 0) << report.err;
+  EXPECT_NE(report.out.find("over airspeed_m_s x center_of_mass_aft_mac"), std::string::npos) << report.out;
 }
 
 }  // namespace

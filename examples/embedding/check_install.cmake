@@ -1,5 +1,5 @@
-# Installs the build into a fresh prefix, builds examples/embedding out of tree against it and
-# runs it on the installed NT-33A model; then checks that asking for galata's core alone looks
+# Installs the build into a fresh prefix, builds examples/embedding and examples/design-study out
+# of tree against it and runs them on the installed NT-33A model; then checks that asking for galata's core alone looks
 # for none of the other components' dependencies. Invoked by ctest with -DBUILD_DIR
 # -DSOURCE_DIR -DWORK_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -30,6 +30,18 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "alpha [0-9.]+ deg" OR NOT out MATCHES "pha
   message(FATAL_ERROR "the embedding example exited ${rc} and printed:\n${out}\n${err}")
 endif()
 message(STATUS "embedding example:\n${out}")
+
+# The design study: galata::study's RunStudy with a per-point callback, swept over the centre of
+# mass; it names where the bank loop's disk margin falls below the threshold.
+build_against_the_package("${SOURCE_DIR}/examples/design-study" "${WORK_DIR}/design-study-build")
+execute_process(COMMAND "${WORK_DIR}/design-study-build/design-study" "${WORK_DIR}/prefix/share/galata/models/nt33a/nt33a-fc1.yaml"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "swept the centre of mass over 51 points"
+   OR NOT out MATCHES "disk margin falls below 0.8000 at 0.3[0-9]+ MAC"
+   OR NOT out MATCHES "longitudinally unstable from 0.0[5-9] MAC" OR NOT out MATCHES "vanishes at 0.380 MAC")
+  message(FATAL_ERROR "the design-study example exited ${rc} and printed:\n${out}\n${err}")
+endif()
+message(STATUS "design-study example:\n${out}")
 
 # galata::core alone: its package needs Eigen only, so disabling every other dependency's
 # search must not matter.

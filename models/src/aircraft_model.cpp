@@ -31,6 +31,8 @@ void AircraftModel::Validate() const {
   ordered(thrust.min_thrust_N, thrust.max_thrust_N, "thrust limits");
   if (thrust.min_thrust_N < 0.0) fail("minimum thrust must not be negative");
   positive(flight_condition.airspeed_m_s, "flight condition airspeed");
+  if (!(std::abs(center_of_mass_aft_m) <= geometry.mean_aerodynamic_chord_m))
+    fail("the centre of mass must lie within one mean aerodynamic chord of the derivatives' reference point");
 }
 
 }  // namespace galata

@@ -57,6 +57,11 @@ AircraftModel ReadAircraftModel(const YAML::Node& root_node, const std::string& 
     (void)axes;
     const double ixx = mr.Number("ixx_kg_m2"), iyy = mr.Number("iyy_kg_m2");
     const double izz = mr.Number("izz_kg_m2"), ixz = mr.Number("ixz_kg_m2");
+    if (mr.Has("center_of_mass_aft_of_reference_m")) {
+      m.center_of_mass_aft_m = mr.Number("center_of_mass_aft_of_reference_m");
+      if (!(std::abs(m.center_of_mass_aft_m) <= m.geometry.mean_aerodynamic_chord_m))
+        mr.Fail("center_of_mass_aft_of_reference_m", "must lie within one mean aerodynamic chord of the derivatives' reference point");
+    }
     mr.Finish();
     m.mass = MassProperties::FromAircraftMoments(mass_kg, ixx, iyy, izz, ixz);
     try {

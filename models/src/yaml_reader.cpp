@@ -246,6 +246,11 @@ bool MapReader::IsMapping(const std::string& key) const {
   return n && n.IsMap();
 }
 
+bool MapReader::IsSequence(const std::string& key) const {
+  const YAML::Node n = node_[key];
+  return n && n.IsSequence();
+}
+
 long MapReader::PositiveInteger(const std::string& key, long max) {
   const YAML::Node n = Get(key);
   const double v = ParseNumber(n, key);

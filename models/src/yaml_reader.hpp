@@ -47,6 +47,8 @@ class MapReader {
   Eigen::VectorXd Vector(const std::string& key, int size);
   // True when the key is present and its value is a mapping.
   bool IsMapping(const std::string& key) const;
+  // True when the key is present and its value is a list.
+  bool IsSequence(const std::string& key) const;
   // A whole number within [1, max].
   long PositiveInteger(const std::string& key, long max);
   // A list of [row, column, value] triples with 1-based indices within rows x cols, each

@@ -108,5 +108,67 @@ TEST(AircraftModel, ValidateRefusesNonPhysicalValues) {
   EXPECT_THROW(m.Validate(), std::invalid_argument);
 }
 
+
+// Moving the centre of mass d aft of the derivatives' reference point: the reference point lies
+// r = (d, 0, 0) ahead of it, so the moment about the centre of mass is M + r x F (Etkin & Reid,
+// Dynamics of Flight, 3rd ed., sec. 2.4: Cm_cg = Cm_ref + (h - h_ref) CZ-normal force), and the
+// air reaches the reference point at v + w x r.
+TEST(AircraftModel, CentreOfMassShiftChangesTheMomentAndNotTheForce) {
+  AircraftModel m = Nt33a();
+  m.thrust.incidence_rad = 0.05;  // so that the thrust's normal component is moved too
+  const Eigen::Vector3d v = BodyVelocityFromWind(90.0, 0.06, 0.03);
+  Controls<double> u = Reference(m);
+  u.aileron_rad = 0.01;
+  const AeroState<double> s0 = m.Aerodynamics<double>(v, Eigen::Vector3d::Zero(), 1000.0, u, 0.0);
+  const double d = 0.3 * m.geometry.mean_aerodynamic_chord_m;
+  m.center_of_mass_aft_m = d;
+  const AeroState<double> s1 = m.Aerodynamics<double>(v, Eigen::Vector3d::Zero(), 1000.0, u, 0.0);
+  EXPECT_TRUE(MatrixNear(s1.force_body_N, s0.force_body_N, 0.0));
+  const Eigen::Vector3d expected = s0.moment_body_N_m + Eigen::Vector3d(d, 0, 0).cross(s0.force_body_N);
+  EXPECT_TRUE(MatrixNear(s1.moment_body_N_m, expected, 1e-12 * expected.norm()));
+  // The aerodynamic coefficients about the centre of mass: Cm + (d/c)(CL cos a + CD sin a), Cn + (d/b) CY.
+  const double c = m.geometry.mean_aerodynamic_chord_m, b = m.geometry.wing_span_m;
+  EXPECT_NEAR(s1.Cm, s0.Cm + d / c * (s0.CL * std::cos(0.06) + s0.CD * std::sin(0.06)), 1e-14);
+  EXPECT_NEAR(s1.Cn_body, s0.Cn_body + d / b * s0.CY, 1e-14);
+  EXPECT_EQ(s1.Cl_body, s0.Cl_body);
+}
+
+TEST(AircraftModel, CentreOfMassShiftEvaluatesTheAirAtTheReferencePoint) {
+  AircraftModel m = Nt33a();
+  const double d = -0.2 * m.geometry.mean_aerodynamic_chord_m;  // forward of the reference point
+  m.center_of_mass_aft_m = d;
+  const Eigen::Vector3d v(88.0, 1.5, 6.0), w(0.1, 0.2, -0.15);
+  const AeroState<double> s = m.Aerodynamics<double>(v, w, 500.0, Reference(m), 0.0);
+  const Eigen::Vector3d at_reference = v + w.cross(Eigen::Vector3d(d, 0, 0));
+  EXPECT_NEAR(s.alpha_rad, std::atan2(at_reference(2), at_reference(0)), 1e-15);
+  EXPECT_NEAR(s.beta_rad, std::asin(at_reference(1) / at_reference.norm()), 1e-15);
+  EXPECT_NEAR(s.airspeed_m_s, at_reference.norm(), 1e-12);
+  AircraftModel far = Nt33a();
+  far.center_of_mass_aft_m = 1.01 * far.geometry.mean_aerodynamic_chord_m;
+  EXPECT_THROW(far.Validate(), std::invalid_argument);
+}
+
+// The pitch stiffness about the centre of mass, dCm/dalpha, is the closed-form derivative of the
+// transfer: Cm_alpha + (d/c)(CL_alpha cos a - CL sin a + CD_alpha sin a + CD cos a); at the
+// stick-fixed neutral point it vanishes.
+TEST(AircraftModel, PitchStiffnessFollowsTheCentreOfMass) {
+  AircraftModel m = Nt33a();
+  const double a = m.aero.reference_alpha_rad, c = m.geometry.mean_aerodynamic_chord_m;
+  const auto& k = m.aero;
+  const double slope_per_d = (k.CL_alpha * std::cos(a) - k.CL_ref * std::sin(a) + k.CD_alpha * std::sin(a) + k.CD_ref * std::cos(a)) / c;
+  auto stiffness = [&](double d) {
+    m.center_of_mass_aft_m = d;
+    const double h = 1e-6;
+    auto cm = [&](double alpha) {
+      return m.Aerodynamics<double>(BodyVelocityFromWind(80.0, alpha, 0.0), Eigen::Vector3d::Zero(), 0.0, Reference(m), 0.0).Cm;
+    };
+    return (cm(a + h) - cm(a - h)) / (2 * h);
+  };
+  for (double d : {-0.1 * c, 0.0, 0.15 * c}) EXPECT_NEAR(stiffness(d), k.Cm_alpha + d * slope_per_d, 1e-7) << d;
+  const double neutral = -k.Cm_alpha / slope_per_d;
+  EXPECT_GT(neutral, 0.0);  // a statically stable aircraft: the neutral point is aft
+  EXPECT_NEAR(stiffness(neutral), 0.0, 1e-7);
+}
+
 }  // namespace
 }  // namespace galata

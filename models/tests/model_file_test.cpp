@@ -99,6 +99,14 @@ TEST(ModelFile, RefusesNaNAndInfinity) {
   ExpectRefused(Variant("inf.yaml", "Cn_r: -0.16", "Cn_r: -inf"), "aerodynamics.lateral.Cn_r", "must be finite");
 }
 
+TEST(ModelFile, ReadsTheCentreOfMassAndRefusesOneOffTheWing) {
+  EXPECT_EQ(LoadAircraftModel(Nt33aPath()).center_of_mass_aft_m, 0.0);
+  const std::string aft = Variant("cm.yaml", "  ixz_kg_m2: 650.7926151990721", "  ixz_kg_m2: 650.7926151990721\n  center_of_mass_aft_of_reference_m: 0.25");
+  EXPECT_EQ(LoadAircraftModel(aft).center_of_mass_aft_m, 0.25);
+  ExpectRefused(Variant("cm-far.yaml", "  ixz_kg_m2: 650.7926151990721", "  ixz_kg_m2: 650.7926151990721\n  center_of_mass_aft_of_reference_m: 9.0"),
+                "mass.center_of_mass_aft_of_reference_m", "within one mean aerodynamic chord");
+}
+
 TEST(ModelFile, RefusesANegativeMass) {
   ExpectRefused(Variant("mass.yaml", "mass_kg: 5352.389966000001", "mass_kg: -5352.4"), "mass.mass_kg",
                 "must be positive");

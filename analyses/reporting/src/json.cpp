@@ -268,6 +268,10 @@ nlohmann::json ToJson(const LoopAnalysis& a) {
   for (const auto& d : a.disk_margins) j["disk_margins"].push_back(ToJson(d));
   j["sensitivity"] = a.sensitivity ? ToJson(*a.sensitivity) : nlohmann::json(nullptr);
   j["hinf_norm"] = a.hinf_norm ? ToJson(*a.hinf_norm) : nlohmann::json(nullptr);
+  if (a.multiloop_disk_margin) {  // written only when asked for (PointAnalysisOptions)
+    j["multiloop_disk_margin"] = ToJson(*a.multiloop_disk_margin, a.loop.inputs);
+    j["multiloop_disk_margin"]["at"] = "input";
+  }
   j["notes"] = a.notes;
   return j;
 }

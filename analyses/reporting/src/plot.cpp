@@ -9,6 +9,20 @@
 
 namespace galata::reporting::plot {
 
+std::string Escape(const std::string& text) {
+  std::string o;
+  for (char c : text) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
 namespace {
 
 constexpr double kLeftPx = 78.0;    // room for the y tick labels and the axis label
@@ -23,20 +37,6 @@ std::string Px(double v) {
   std::string s = b;
   if (s == "-0.00") s = "0.00";
   return s;
-}
-
-std::string Escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
 }
 
 std::string Attributes(const std::string& css_class, const Data& data) {
@@ -143,7 +143,7 @@ void RenderPanel(std::ostringstream& o, const Panel& panel, const Frame& f, int 
     o << "<text class=\"x-tick\" data-value=\"" << DataNumber(t) << "\" x=\"" << Px(px) << "\" y=\"" << Px(f.top + f.height + 15)
       << "\" text-anchor=\"middle\">" << Escape(TickLabel(t)) << "</text>\n";
   }
-  for (double t : Ticks(f.y)) {
+  for (double t : panel.y_ticks ? Ticks(f.y) : std::vector<double>{}) {
     const double py = f.Fy(t);
     o << "<line x1=\"" << Px(f.left) << "\" y1=\"" << Px(py) << "\" x2=\"" << Px(f.left + f.width) << "\" y2=\"" << Px(py)
       << "\" stroke=\"#e3e3e3\" stroke-width=\"0.8\"/>";

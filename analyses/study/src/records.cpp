@@ -64,34 +64,50 @@ std::vector<std::string> RecordFilesIn(const std::string& folder) {
 
 std::string RecordLine(const nlohmann::json& record) { return record.dump() + "\n"; }
 
-std::vector<std::string> SummaryLoops(const nlohmann::json& record) {
-  std::vector<std::string> loops;
-  const nlohmann::json* l = At(record, {"analysis", "loops"});
-  if (l != nullptr && l->is_array())
-    for (const nlohmann::json& loop : *l) loops.push_back(loop.value("name", ""));
-  return loops;
-}
+// The summary's columns beyond the fixed ones, from the records: the loops, the swept
+// condition keys other than the four always written (mach, mass_kg, center_of_mass_aft_mac,
+// load_factor, scale_<derivative>), and the simulation's metrics. A study's records share them;
+// each list is taken from the first record that has any.
+struct SummaryColumns {
+  std::vector<std::string> loops, condition, metrics;
+  void Learn(const nlohmann::json& record) {
+    if (loops.empty())
+      if (const nlohmann::json* l = At(record, {"analysis", "loops"}); l != nullptr && l->is_array())
+        for (const nlohmann::json& loop : *l) loops.push_back(loop.value("name", ""));
+    if (condition.empty())
+      if (const nlohmann::json* c = At(record, {"condition"}); c != nullptr && c->is_object())
+        for (const auto& [key, value] : c->items())
+          if (key != "altitude_m" && key != "airspeed_m_s" && key != "flight_path_angle_rad" && key != "bank_rad") condition.push_back(key);
+    if (metrics.empty())
+      if (const nlohmann::json* m = At(record, {"simulation", "metrics"}); m != nullptr && m->is_object())
+        for (const auto& [key, value] : m->items()) metrics.push_back(key);
+  }
+};
 
-std::string SummaryHeader(const std::vector<std::string>& loops) {
-  std::vector<std::string> header = {"point_id", "altitude_m", "airspeed_m_s", "flight_path_angle_rad", "bank_rad", "status",
-                                     "alpha_rad", "theta_rad", "elevator_rad", "aileron_rad", "rudder_rad", "thrust_n"};
-  for (const std::string& l : loops)
+std::string SummaryHeader(const SummaryColumns& columns) {
+  std::vector<std::string> header = {"point_id", "altitude_m", "airspeed_m_s", "flight_path_angle_rad", "bank_rad"};
+  for (const std::string& c : columns.condition) header.push_back(c);
+  for (const char* c : {"status", "alpha_rad", "theta_rad", "elevator_rad", "aileron_rad", "rudder_rad", "thrust_n"}) header.push_back(c);
+  for (const std::string& l : columns.loops)
     for (const char* what : {"gain_margin", "phase_margin_deg", "disk_margin_alpha"}) header.push_back(l + "." + what);
+  if (!columns.metrics.empty()) header.push_back("simulation.status");
+  for (const std::string& m : columns.metrics) header.push_back("simulation." + m);
   return reporting::CsvRow(header);
 }
 
-std::string SummaryRow(const nlohmann::json& r, const std::vector<std::string>& loops) {
+std::string SummaryRow(const nlohmann::json& r, const SummaryColumns& columns) {
   std::vector<std::string> row = {r.value("point_id", ""),
                                   Cell(At(r, {"condition", "altitude_m"})),
                                   Cell(At(r, {"condition", "airspeed_m_s"})),
                                   Cell(At(r, {"condition", "flight_path_angle_rad"})),
-                                  Cell(At(r, {"condition", "bank_rad"})),
-                                  r.value("status", ""),
-                                  Cell(At(r, {"analysis", "trim", "alpha_rad"})),
-                                  Cell(At(r, {"analysis", "trim", "theta_rad"}))};
+                                  Cell(At(r, {"condition", "bank_rad"}))};
+  for (const std::string& c : columns.condition) row.push_back(Cell(At(r, {"condition", c.c_str()})));
+  row.push_back(r.value("status", ""));
+  row.push_back(Cell(At(r, {"analysis", "trim", "alpha_rad"})));
+  row.push_back(Cell(At(r, {"analysis", "trim", "theta_rad"})));
   for (const char* c : {"elevator_rad", "aileron_rad", "rudder_rad", "thrust_n"}) row.push_back(Cell(At(r, {"analysis", "trim", "controls", c})));
   const nlohmann::json* l = At(r, {"analysis", "loops"});
-  for (std::size_t k = 0; k < loops.size(); ++k) {
+  for (std::size_t k = 0; k < columns.loops.size(); ++k) {
     const nlohmann::json* loop = l && l->is_array() && k < l->size() ? &(*l)[k] : nullptr;
     row.push_back(loop ? Cell(At(*loop, {"margins", "gain_margin"})) : "");
     row.push_back(loop ? Cell(At(*loop, {"margins", "phase_margin_deg"})) : "");
@@ -111,6 +127,11 @@ std::string SummaryRow(const nlohmann::json& r, const std::vector<std::string>& 
     }
     row.push_back(least);
   }
+  if (!columns.metrics.empty()) {
+    const nlohmann::json* status = At(r, {"simulation", "status"});
+    row.push_back(status != nullptr && status->is_string() ? status->get<std::string>() : "");
+  }
+  for (const std::string& m : columns.metrics) row.push_back(Cell(At(r, {"simulation", "metrics", m.c_str()})));
   return reporting::CsvRow(row);
 }
 
@@ -151,11 +172,11 @@ long WriteSorted(const std::vector<std::string>& files, const std::string& recor
     std::size_t length;
   };
   std::vector<Ref> refs;
-  std::vector<std::string> loops;
+  SummaryColumns columns;
   for (std::size_t f = 0; f < files.size(); ++f)
     ScanRecordFile(files[f], false, [&](const nlohmann::json& r, std::uint64_t offset, std::size_t length) {
       refs.push_back({r["point_id"].get<std::string>(), f, offset, length});
-      if (loops.empty()) loops = SummaryLoops(r);
+      columns.Learn(r);
     });
   std::sort(refs.begin(), refs.end(), [](const Ref& a, const Ref& b) { return a.id < b.id; });
   std::vector<std::ifstream> in;
@@ -168,7 +189,7 @@ long WriteSorted(const std::vector<std::string>& files, const std::string& recor
   };
   std::ofstream records, summary(summary_out, std::ios::binary);
   if (!records_out.empty()) records.open(records_out, std::ios::binary);
-  summary << SummaryHeader(loops);
+  summary << SummaryHeader(columns);
   long written = 0;
   std::string previous_id, previous_text;
   for (const Ref& r : refs) {
@@ -179,7 +200,7 @@ long WriteSorted(const std::vector<std::string>& files, const std::string& recor
       continue;
     }
     if (!records_out.empty()) records << text << '\n';
-    summary << SummaryRow(nlohmann::json::parse(text), loops);
+    summary << SummaryRow(nlohmann::json::parse(text), columns);
     previous_id = r.id;
     previous_text = text;
     ++written;

@@ -13,6 +13,8 @@
 #include "galata/core/atmosphere.hpp"
 #include "galata/core/errors.hpp"
 #include "galata/reporting/json.hpp"
+#include "galata/simulation/simulation.hpp"
+#include "galata/simulation/vehicles.hpp"
 #include "galata/study/records.hpp"
 #include "galata/study/study.hpp"
 
@@ -87,6 +89,12 @@ void Assign(StudyPoint& p, const SweepAxis& axis, double value) {
     case SweepVariable::kInertiaScale:
       p.inertia_scale = value;
       return;
+    case SweepVariable::kCenterOfMass:
+      p.center_of_mass_aft_mac = value;
+      return;
+    case SweepVariable::kLoadFactor:
+      p.load_factor = value;
+      return;
     case SweepVariable::kDerivativeScale:
       p.derivative_scales.emplace_back(axis.derivative, value);
       return;
@@ -128,11 +136,63 @@ nlohmann::json Condition(const StudyPoint& p) {
   if (p.by_mach) c["mach"] = p.mach;
   if (p.mass_kg) c["mass_kg"] = *p.mass_kg;
   if (p.inertia_scale) c["inertia_scale"] = *p.inertia_scale;
+  if (p.load_factor) {
+    c["load_factor"] = *p.load_factor;
+    c["turn_rate_rad_s"] = *p.turn_rate_rad_s;
+    c["bank_rad"] = nullptr;  // the trim's outcome (trim_z)
+  }
+  if (p.center_of_mass_aft_mac) c["center_of_mass_aft_mac"] = *p.center_of_mass_aft_mac;
   for (const auto& [name, scale] : p.derivative_scales) c["scale_" + name] = scale;
   return c;
 }
 
+nlohmann::json SimulatePoint(const PointSimulation& sim, const AircraftModel& model, const std::string& source, const TrimProblem& start,
+                             bool include_timing) {
+  simulation::Scenario sc = sim.scenario;
+  sc.vehicle = simulation::MakeAircraftVehicle(model, source);
+  sc.initial.trim = start;
+  sc.initial.altitude_msl_m = start.altitude_m;
+  const auto t0 = std::chrono::steady_clock::now();
+  const simulation::SimulationResult r = simulation::Simulate(sc);
+  nlohmann::json j = {{"scenario", sc.name}, {"status", simulation::ToString(r.status)}, {"message", r.message},
+                      {"end_time_s", r.end_time_s}, {"steps", r.iterations}, {"method", r.method}};
+  j["events"] = nlohmann::json::array();
+  for (const simulation::SimulationEvent& e : r.events)
+    j["events"].push_back({{"kind", e.kind}, {"time_s", e.time_s}, {"expected", e.expected}, {"message", e.message}});
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const SimulationMetric& m : sim.metrics) {
+    const int c = r.Column(m.variable);
+    const std::string key = std::string(ToString(m.statistic)) + "_" + m.variable;
+    if (c < 0 || r.rows.empty()) {
+      metrics[key] = nullptr;
+      continue;
+    }
+    double v = m.statistic == MetricStatistic::kFinal ? r.rows.back()[static_cast<std::size_t>(c)] : r.rows.front()[static_cast<std::size_t>(c)];
+    for (const std::vector<double>& row : r.rows) {
+      const double x = row[static_cast<std::size_t>(c)];
+      if (m.statistic == MetricStatistic::kMax) v = std::max(v, x);
+      else if (m.statistic == MetricStatistic::kMin) v = std::min(v, x);
+      else if (m.statistic == MetricStatistic::kMaxAbs) v = std::max(std::abs(v), std::abs(x));
+    }
+    metrics[key] = reporting::JsonNumber(v);
+  }
+  j["metrics"] = std::move(metrics);
+  j["samples"] = r.rows.size();
+  if (include_timing) j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return j;
+}
+
 }  // namespace
+
+const char* ToString(MetricStatistic statistic) {
+  switch (statistic) {
+    case MetricStatistic::kMax: return "max";
+    case MetricStatistic::kMin: return "min";
+    case MetricStatistic::kMaxAbs: return "max_abs";
+    case MetricStatistic::kFinal: return "final";
+  }
+  return "unknown";
+}
 
 std::vector<std::string> ScalableDerivatives() {
   std::vector<std::string> out;
@@ -144,6 +204,7 @@ AircraftModel ModelAt(const Study& study, const StudyPoint& point) {
   AircraftModel m = study.model;
   if (point.mass_kg) m.mass.mass_kg = *point.mass_kg;
   if (point.inertia_scale) m.mass.inertia_kg_m2 *= *point.inertia_scale;
+  if (point.center_of_mass_aft_mac) m.center_of_mass_aft_m = *point.center_of_mass_aft_mac * m.geometry.mean_aerodynamic_chord_m;
   for (const auto& [name, scale] : point.derivative_scales)
     for (const NamedDerivative& d : kDerivatives)
       if (name == d.name) m.aero.*d.field *= scale;
@@ -153,7 +214,9 @@ AircraftModel ModelAt(const Study& study, const StudyPoint& point) {
 
 std::string Fingerprint(const Study& study) {
   std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (const std::string& path : {study.path, study.model_path}) {
+  std::vector<std::string> files = {study.path, study.model_path};
+  if (study.simulation) files.push_back(study.simulation->scenario_path);
+  for (const std::string& path : files) {
     std::ifstream in(path, std::ios::binary);
     char c;
     while (in.get(c)) {
@@ -203,6 +266,10 @@ StudyPoint PointAt(const Study& study, long index) {
     }
   }
   if (p.by_mach) p.airspeed_m_s = p.mach * ussa1976::At(p.altitude_m).speed_of_sound_m_s;
+  // A level turn at load factor n turns at g sqrt(n^2 - 1) / V: the specific force is then
+  // exactly n g (the centripetal V omega is horizontal, gravity vertical); the bank is the trim's
+  // outcome (the study file refuses a load factor with a flight-path angle other than zero).
+  if (p.load_factor) p.turn_rate_rad_s = study.model.gravity_m_s2 * std::sqrt(*p.load_factor * *p.load_factor - 1.0) / p.airspeed_m_s;
   return p;
 }
 
@@ -231,8 +298,11 @@ nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool i
   try {
     const bool turn = Sweeps(study, SweepVariable::kBankAngle);
     const AircraftModel model = ModelAt(study, point);
-    TrimProblem problem = TrimProblem::Make(model, turn ? Manoeuvre::kTurnByBank : Manoeuvre::kStraight, point.altitude_m,
-                                            point.airspeed_m_s, point.flight_path_angle_rad, turn ? point.bank_rad : 0.0);
+    TrimProblem problem = point.turn_rate_rad_s
+                              ? TrimProblem::Make(model, Manoeuvre::kTurnByRate, point.altitude_m, point.airspeed_m_s,
+                                                  point.flight_path_angle_rad, *point.turn_rate_rad_s)
+                              : TrimProblem::Make(model, turn ? Manoeuvre::kTurnByBank : Manoeuvre::kStraight, point.altitude_m,
+                                                  point.airspeed_m_s, point.flight_path_angle_rad, turn ? point.bank_rad : 0.0);
     problem.tolerance = study.trim_tolerance;
     problem.Validate();
     FlightConditionAnalysis r;
@@ -263,6 +333,14 @@ nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool i
     record["status"] = ToString(r.status);
     record["message"] = r.message;
     record["analysis"] = std::move(analysis);
+    if (study.simulation && r.ok()) {
+      TrimProblem trimmed = problem;  // the point's own trim starts the scenario's
+      for (int i = 0; i < kNumTrimVariables; ++i) {
+        TrimVariableSpec& v = trimmed.variables[static_cast<std::size_t>(i)];
+        if (v.free) v.value = r.trim.point->z[static_cast<std::size_t>(i)];
+      }
+      record["simulation"] = SimulatePoint(*study.simulation, model, study.model_path, trimmed, include_timing);
+    }
   } catch (const std::invalid_argument& e) {  // the point is not a valid flight condition or loop
     record["status"] = "refused";
     record["message"] = e.what();

@@ -9,6 +9,8 @@
 #include "galata/core/atmosphere.hpp"
 #include "galata/core/errors.hpp"
 #include "galata/models/model_file.hpp"
+#include "galata/simulation/scenario_file.hpp"
+#include "galata/simulation/simulation.hpp"
 #include "galata/study/study.hpp"
 #include "yaml_reader.hpp"
 
@@ -25,8 +27,8 @@ std::string Resolve(const std::string& base_dir, const std::string& path) {
 }
 
 const SweepVariable kVariables[] = {SweepVariable::kAltitude,        SweepVariable::kAirspeed,  SweepVariable::kMach,
-                                    SweepVariable::kFlightPathAngle, SweepVariable::kBankAngle, SweepVariable::kMass,
-                                    SweepVariable::kInertiaScale};
+                                    SweepVariable::kFlightPathAngle, SweepVariable::kBankAngle, SweepVariable::kLoadFactor,
+                                    SweepVariable::kMass,            SweepVariable::kInertiaScale, SweepVariable::kCenterOfMass};
 
 std::string VariableChoices() {
   std::string s;
@@ -53,9 +55,15 @@ void CheckPhysical(yaml::MapReader& r, const std::string& key, SweepVariable v, 
     case SweepVariable::kBankAngle:
       if (!(std::abs(value) < 85.0)) refuse("must lie within (-85, 85) deg");
       break;
+    case SweepVariable::kLoadFactor:
+      if (!(value >= 1.0 && value <= 10.0)) refuse("must lie within [1, 10] (a steady turn; 1 is wings level)");
+      break;
     case SweepVariable::kMass:
     case SweepVariable::kInertiaScale:
       if (!(value > 0.0)) refuse("must be positive");
+      break;
+    case SweepVariable::kCenterOfMass:
+      if (!(std::abs(value) <= 1.0)) refuse("must lie within [-1, 1] mean aerodynamic chords of the reference point");
       break;
     case SweepVariable::kDerivativeScale:
       break;  // a scale may be negative or zero (a derivative switched off or reversed)
@@ -116,12 +124,15 @@ void ReadSweep(yaml::MapReader sweep, Study& s) {
     axis.to = ToSi(axis.variable, to);
     s.axes.push_back(axis);
   }
-  bool airspeed = false, mach = false;
+  bool airspeed = false, mach = false, bank = false, load = false;
   for (const SweepAxis& a : s.axes) {
     airspeed = airspeed || a.variable == SweepVariable::kAirspeed;
     mach = mach || a.variable == SweepVariable::kMach;
+    bank = bank || a.variable == SweepVariable::kBankAngle;
+    load = load || a.variable == SweepVariable::kLoadFactor;
   }
   if (airspeed && mach) vars.Fail("mach", "sweeps the speed a second time: give airspeed_m_s or mach, not both");
+  if (bank && load) vars.Fail("load_factor", "sets the bank a second time: give bank_deg or load_factor, not both");
   if (s.design == SweepDesign::kGrid) s.samples = points;
   sweep.Finish();
 }
@@ -137,10 +148,46 @@ LoopDeclaration ReadLoop(yaml::MapReader l) {
   if (d.loop.inputs.empty()) l.Fail("inputs", "lists no input");
   if (d.loop.outputs.empty()) l.Fail("outputs", "lists no output");
   d.loop.gain = l.Has("gain") ? l.Number("gain") : 1.0;
+  if (l.Has("channel_gains")) {  // one per input, applied with gain (LoopSpec)
+    const Eigen::VectorXd g = l.Vector("channel_gains", static_cast<int>(d.loop.inputs.size()));
+    d.loop.channel_gains.assign(g.data(), g.data() + g.size());
+  }
   if (l.Has("feedback"))
     d.loop.feedback = l.Choice("feedback", {"negative", "positive"}) == "positive" ? FeedbackSign::kPositive : FeedbackSign::kNegative;
   l.Finish();
   return d;
+}
+
+// Every loop under every gain set: "bank@soft" is the loop bank with the set soft's gains. A
+// set gives a loop a number (its gain) or a list (its channel gains, one per input); a loop the
+// set does not name keeps its own gains.
+std::vector<LoopDeclaration> ReadGainSets(std::vector<yaml::MapReader> sets, const std::vector<LoopDeclaration>& loops) {
+  std::vector<LoopDeclaration> out;
+  std::set<std::string> names;
+  for (yaml::MapReader& set : sets) {
+    const std::string name = set.String("name");
+    if (name.empty() || name.find('@') != std::string::npos) set.Fail("name", "must be a non-empty name without '@'");
+    if (!names.insert(name).second) set.Fail("name", "names the gain set " + name + " twice");
+    std::vector<LoopDeclaration> expanded = loops;
+    yaml::MapReader gains = set.Map("gains");
+    for (const std::string& loop : gains.Keys()) {
+      auto it = std::find_if(expanded.begin(), expanded.end(), [&](const LoopDeclaration& d) { return d.loop.name == loop; });
+      if (it == expanded.end()) gains.Fail(loop, "is not a declared loop");
+      if (gains.IsSequence(loop)) {
+        const Eigen::VectorXd g = gains.Vector(loop, static_cast<int>(it->loop.inputs.size()));
+        it->loop.channel_gains.assign(g.data(), g.data() + g.size());
+      } else {
+        it->loop.gain = gains.Number(loop);
+      }
+    }
+    gains.Finish();
+    set.Finish();
+    for (LoopDeclaration& d : expanded) {
+      d.loop.name += "@" + name;
+      out.push_back(std::move(d));
+    }
+  }
+  return out;
 }
 
 void ReadAnalyses(yaml::MapReader a, Study& s) {
@@ -149,7 +196,7 @@ void ReadAnalyses(yaml::MapReader a, Study& s) {
                         ? LinearizationMethod::kCentralDifference
                         : LinearizationMethod::kAutodiff;
   if (a.Has("per_loop")) {
-    o.margins = o.disk_margins = o.sensitivity = o.hinf_norm = false;
+    o.margins = o.disk_margins = o.sensitivity = o.hinf_norm = o.multiloop_disk_margin = false;
     std::set<std::string> seen;
     for (const std::string& name : a.StringList("per_loop")) {
       if (!seen.insert(name).second) a.Fail("per_loop", "lists " + name + " twice");
@@ -157,7 +204,8 @@ void ReadAnalyses(yaml::MapReader a, Study& s) {
       else if (name == "disk_margins") o.disk_margins = true;
       else if (name == "sensitivity") o.sensitivity = true;
       else if (name == "hinf_norm") o.hinf_norm = true;
-      else a.Fail("per_loop", "unknown analysis " + name + "; choose among margins, disk_margins, sensitivity, hinf_norm");
+      else if (name == "multiloop_disk_margin") o.multiloop_disk_margin = true;
+      else a.Fail("per_loop", "unknown analysis " + name + "; choose among margins, disk_margins, multiloop_disk_margin, sensitivity, hinf_norm");
     }
   }
   if (a.Has("loops")) {
@@ -167,7 +215,46 @@ void ReadAnalyses(yaml::MapReader a, Study& s) {
       if (!names.insert(o.loops.back().loop.name).second) a.Fail("loops", "names the loop " + o.loops.back().loop.name + " twice");
     }
   }
+  if (a.Has("gain_sets")) {
+    if (o.loops.empty()) a.Fail("gain_sets", "has no loop to set the gains of (declare loops)");
+    o.loops = ReadGainSets(a.MapList("gain_sets"), o.loops);
+  }
   a.Finish();
+}
+
+// simulation: {scenario: FILE, metrics: {variable: [max, min, max_abs, final], ...}}. The
+// scenario must start trimmed (each point's condition and trim replace its start).
+PointSimulation ReadSimulation(yaml::MapReader sim, const std::string& base_dir) {
+  PointSimulation p;
+  p.scenario_path = Resolve(base_dir, sim.String("scenario"));
+  if (!std::filesystem::exists(p.scenario_path)) sim.Fail("scenario", "no such file: " + p.scenario_path);
+  p.scenario = simulation::LoadScenario(p.scenario_path);
+  if (!p.scenario.initial.trim)
+    sim.Fail("scenario", "must start trimmed (initial.trim): each point's condition and trim replace the scenario's start");
+  std::vector<std::string> outputs = p.scenario.output_variables;
+  if (outputs.empty()) outputs = simulation::OutputVariableNames();
+  yaml::MapReader metrics = sim.Map("metrics");
+  const std::vector<std::string> variables = metrics.Keys();
+  if (variables.empty()) sim.Fail("metrics", "names no output variable to keep");
+  for (const std::string& v : variables) {
+    if (std::find(outputs.begin(), outputs.end(), v) == outputs.end())
+      metrics.Fail(v, "is not an output variable of the scenario (its output.variables)");
+    std::set<std::string> seen;
+    for (const std::string& stat : metrics.StringList(v)) {
+      if (!seen.insert(stat).second) metrics.Fail(v, "lists " + stat + " twice");
+      SimulationMetric m{.variable = v, .statistic = MetricStatistic::kMax};
+      if (stat == "max") m.statistic = MetricStatistic::kMax;
+      else if (stat == "min") m.statistic = MetricStatistic::kMin;
+      else if (stat == "max_abs") m.statistic = MetricStatistic::kMaxAbs;
+      else if (stat == "final") m.statistic = MetricStatistic::kFinal;
+      else metrics.Fail(v, "unknown statistic " + stat + "; choose among max, min, max_abs, final");
+      p.metrics.push_back(m);
+    }
+    if (seen.empty()) metrics.Fail(v, "lists no statistic");
+  }
+  metrics.Finish();
+  sim.Finish();
+  return p;
 }
 
 Study Read(const YAML::Node& node, const std::string& path, const std::string& base_dir) {
@@ -189,8 +276,15 @@ Study Read(const YAML::Node& node, const std::string& path, const std::string& b
   }
   trim.Finish();
   if (root.Has("analyses")) ReadAnalyses(root.Map("analyses"), s);
+  if (root.Has("simulation")) s.simulation = ReadSimulation(root.Map("simulation"), base_dir);
   root.Finish();
   s.model = LoadAircraftModel(s.model_path);
+  for (const SweepAxis& a : s.axes)
+    if (a.variable == SweepVariable::kLoadFactor &&
+        (s.model.flight_condition.flight_path_angle_rad != 0.0 ||
+         std::any_of(s.axes.begin(), s.axes.end(), [](const SweepAxis& b) { return b.variable == SweepVariable::kFlightPathAngle; })))
+      root.FailAt(node["sweep"]["variables"]["load_factor"], "sweep.variables.load_factor",
+                  "defines a level turn (its rate g sqrt(n^2 - 1) / V); for a climbing or descending turn sweep bank_deg");
   return s;
 }
 
@@ -210,6 +304,10 @@ const char* FileKey(SweepVariable variable) {
       return "flight_path_angle_deg";
     case SweepVariable::kBankAngle:
       return "bank_deg";
+    case SweepVariable::kLoadFactor:
+      return "load_factor";
+    case SweepVariable::kCenterOfMass:
+      return "center_of_mass_aft_mac";
     case SweepVariable::kMass:
       return "mass_kg";
     case SweepVariable::kInertiaScale:

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -150,6 +151,187 @@ std::vector<nlohmann::json> RunAll(const Study& s, RunOptions o) {
   std::vector<nlohmann::json> out;
   RunStudy(s, o, [&](const nlohmann::json& r) { out.push_back(r); });
   return MergeRecords(out, "test");
+}
+
+// A level turn at load factor n: the specific force is n g exactly when the turn rate is
+// g sqrt(n^2 - 1) / V (centripetal acceleration horizontal, gravity vertical); the bank the trim
+// finds is close to acos(1/n), the bank of a turn whose whole force lies along the lift, and
+// differs from it by the side force and the thrust's tilt (here under 1 %).
+TEST(StudySweep, ALoadFactorIsALevelTurnAtItsClosedFormRate) {
+  // Within the thrust limit at sea level (2.5 g at 110 m/s, or 1.5 g at 140, needs more thrust
+  // than the model has: Ipopt finds them infeasible).
+  const std::string sweep = "  design: grid\n  variables:\n    load_factor: {from: 1, to: 2, count: 5}\n"
+                            "    airspeed_m_s: {from: 100, to: 110, count: 2}\n";
+  const Study s = LoadStudyText(StudyText(sweep), "study.yaml", kRoot);
+  const std::vector<nlohmann::json> records = RunAll(s, RunOptions{});
+  ASSERT_EQ(records.size(), 10u);
+  const double g = s.model.gravity_m_s2;
+  for (const auto& r : records) {
+    ASSERT_EQ(r["status"], "analysed") << r["point_id"] << " " << r["message"];
+    const double n = r["condition"]["load_factor"].get<double>(), v = r["condition"]["airspeed_m_s"].get<double>();
+    const double omega = r["trim_z"][4].get<double>();
+    EXPECT_NEAR(omega, g * std::sqrt(n * n - 1.0) / v, 1e-12);
+    EXPECT_NEAR(std::hypot(v * omega, g) / g, n, 1e-12);  // the specific force, in g
+    EXPECT_TRUE(r["condition"]["bank_rad"].is_null());
+    EXPECT_NEAR(r["trim_z"][2].get<double>(), std::acos(1.0 / n), 0.01 * std::acos(1.0 / n) + 1e-12) << n;
+  }
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    load_factor: {from: 0.5, to: 2, count: 2}\n"),
+                "sweep.variables.load_factor.from", "[1, 10]");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    load_factor: {from: 1, to: 2, count: 2}\n    bank_deg: {from: 0, to: 30, count: 2}\n"),
+                "sweep.variables.load_factor", "not both");
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    load_factor: {from: 1, to: 2, count: 2}\n"
+                          "    flight_path_angle_deg: {from: 0, to: 3, count: 2}\n"),
+                "sweep.variables.load_factor", "level turn");
+}
+
+// The centre of mass moves aft: the model's transfer is applied (AircraftModel tests check the
+// transfer itself), the trim elevator rises (the lift ahead of the centre of mass pitches the
+// nose up), and the pitch stiffness lost shows in the modes: a slower short period while the
+// aircraft is statically stable, and a real unstable root once the centre of mass is well aft of
+// the stick-fixed neutral point (about 8 % of the chord aft of the reference point here:
+// -Cm_alpha / (CL_alpha + CD) per chord at this trim).
+TEST(StudySweep, TheCentreOfMassIsSweptInFractionsOfTheChord) {
+  const std::string sweep = "  design: grid\n  variables:\n    center_of_mass_aft_mac: {from: -0.15, to: 0.25, count: 9}\n";
+  const Study s = LoadStudyText(StudyText(sweep), "study.yaml", kRoot);
+  const StudyPoint p = PointAt(s, 8);
+  EXPECT_EQ(*p.center_of_mass_aft_mac, 0.25);
+  EXPECT_DOUBLE_EQ(ModelAt(s, p).center_of_mass_aft_m, 0.25 * s.model.geometry.mean_aerodynamic_chord_m);
+  const std::vector<nlohmann::json> records = RunAll(s, RunOptions{});
+  ASSERT_EQ(records.size(), 9u);
+  double elevator = -1.0, short_period = 1e9;
+  for (const auto& r : records) {
+    ASSERT_EQ(r["status"], "analysed") << r["message"];
+    const double cm = r["condition"]["center_of_mass_aft_mac"].get<double>();
+    const double e = r["trim_z"][6].get<double>();
+    EXPECT_GT(e, elevator) << cm;
+    elevator = e;
+    bool unstable = false;
+    double wn = 0.0;
+    for (const auto& m : r["analysis"]["modes"]["longitudinal"]) {
+      unstable = unstable || !m["stable"].get<bool>();
+      if (m["label"] == "short_period" && m["oscillatory"].get<bool>()) wn = m["natural_frequency_rad_s"].get<double>();
+    }
+    if (cm <= 0.05) {
+      EXPECT_FALSE(unstable) << cm;
+      ASSERT_GT(wn, 0.0) << cm << " " << r["analysis"]["modes"].dump();
+      EXPECT_LT(wn, short_period) << cm;
+      short_period = wn;
+    } else if (cm >= 0.15) {
+      EXPECT_TRUE(unstable) << cm << " " << r["analysis"]["modes"].dump();
+    }
+  }
+  ExpectRefused(StudyText("  design: grid\n  variables:\n    center_of_mass_aft_mac: {from: -2, to: 0, count: 2}\n"),
+                "sweep.variables.center_of_mass_aft_mac.from", "[-1, 1]");
+}
+
+// A gain set is the same analysis as the loop declared with those gains: bit for bit.
+TEST(StudySweep, GainSetsAnalyseEveryLoopUnderEverySet) {
+  const std::string one = "  design: grid\n  variables:\n    airspeed_m_s: {from: 100, to: 120, count: 2}\n";
+  const std::string sets = "  gain_sets:\n    - {name: soft, gains: {bank: 0.25}}\n    - {name: firm, gains: {bank: 1.0}}\n";
+  const Study s = LoadStudyText(StudyText(one, sets), "study.yaml", kRoot);
+  ASSERT_EQ(s.analyses.loops.size(), 2u);
+  EXPECT_EQ(s.analyses.loops[0].loop.name, "bank@soft");
+  EXPECT_EQ(s.analyses.loops[1].loop.gain, 1.0);
+  std::string plain = StudyText(one);
+  plain.replace(plain.find("gain: 0.5"), 9, "gain: 1.0");
+  const std::vector<nlohmann::json> a = RunAll(s, RunOptions{}), b = RunAll(LoadStudyText(plain, "study.yaml", kRoot), RunOptions{});
+  ASSERT_EQ(a.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    nlohmann::json firm = a[i]["analysis"]["loops"][1];
+    const nlohmann::json direct = b[i]["analysis"]["loops"][0];
+    EXPECT_EQ(firm["name"], "bank@firm");
+    firm["name"] = "bank";
+    EXPECT_EQ(firm.dump(), direct.dump());
+    EXPECT_NE(a[i]["analysis"]["loops"][0]["margins"].dump(), firm["margins"].dump());
+  }
+  ExpectRefused(StudyText(one, "  gain_sets:\n    - {name: soft, gains: {pitch: 0.25}}\n"), "analyses.gain_sets[1].gains.pitch",
+                "not a declared loop");
+  ExpectRefused(StudyText(one, "  gain_sets:\n    - {name: soft, gains: {bank: [1, 2]}}\n"), "analyses.gain_sets[1].gains.bank", "");
+  ExpectRefused(StudyText(one, sets + "    - {name: soft, gains: {bank: 2}}\n"), "analyses.gain_sets[3].name", "twice");
+}
+
+// A simulation from each point flies the point's model from the point's trim: with no command
+// (a doublet of zero amplitude) it stays at the recorded trim alpha and altitude, for a mass and
+// speed the scenario's own model does not have; with the doublet, alpha leaves the trim both ways.
+TEST(StudySimulation, EachPointFliesItsOwnModelFromItsOwnTrim) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("galata-study-sim-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto scenario = [&](const std::string& name, double amplitude) {
+    const std::filesystem::path p = dir / name;
+    std::ofstream(p) << "name: " << name << "\nvehicle:\n  model: " << kRoot << "/models/nt33a/nt33a-fc1.yaml\n"
+                     << "environment: {earth: flat, atmosphere: ussa1976}\n"
+                     << "initial: {latitude_deg: 0, longitude_deg: 0, heading_deg: 0, trim: {altitude_msl_m: 1000.0}}\n"
+                     << "commands:\n  - {input: elevator_rad, kind: doublet, start_s: 1.0, amplitude: " << amplitude << ", duration_s: 2.0}\n"
+                     << "duration_s: 6.0\nintegrator: {method: rk4, step_s: 0.01}\n"
+                     << "output: {rate_hz: 20.0, variables: [altitude_msl_m, alpha_deg, true_airspeed_m_s]}\n";
+    return p.string();
+  };
+  const std::string sweep = "  design: grid\n  variables:\n    altitude_m: {from: 2000, to: 2000, count: 1}\n"
+                            "    mass_kg: {from: 4500, to: 6000, count: 2}\n    airspeed_m_s: {from: 100, to: 125, count: 2}\n";
+  auto study = [&](const std::string& path) {
+    return LoadStudyText(StudyText(sweep) + "simulation:\n  scenario: " + path +
+                             "\n  metrics: {alpha_deg: [max, min], altitude_msl_m: [final], true_airspeed_m_s: [max_abs]}\n",
+                         "study.yaml", kRoot);
+  };
+  const std::vector<nlohmann::json> still = RunAll(study(scenario("still.yaml", 0.0)), RunOptions{});
+  ASSERT_EQ(still.size(), 4u);
+  for (const auto& r : still) {
+    ASSERT_EQ(r["status"], "analysed") << r["message"];
+    const nlohmann::json& sim = r["simulation"];
+    ASSERT_EQ(sim["status"], "completed") << sim.dump();
+    const double alpha_deg = r["analysis"]["trim"]["alpha_rad"].get<double>() * 180.0 / std::numbers::pi;
+    EXPECT_NEAR(sim["metrics"]["max_alpha_deg"].get<double>(), alpha_deg, 1e-6) << r["condition"].dump();
+    EXPECT_NEAR(sim["metrics"]["min_alpha_deg"].get<double>(), alpha_deg, 1e-6);
+    EXPECT_NEAR(sim["metrics"]["final_altitude_msl_m"].get<double>(), 2000.0, 1e-3);
+    EXPECT_NEAR(sim["metrics"]["max_abs_true_airspeed_m_s"].get<double>(), r["condition"]["airspeed_m_s"].get<double>(), 1e-6);
+    EXPECT_EQ(sim["samples"], 121);
+  }
+  const std::vector<nlohmann::json> doublet = RunAll(study(scenario("doublet.yaml", 0.0174533)), RunOptions{});
+  for (const auto& r : doublet) {
+    const double alpha_deg = r["analysis"]["trim"]["alpha_rad"].get<double>() * 180.0 / std::numbers::pi;
+    EXPECT_GT(r["simulation"]["metrics"]["max_alpha_deg"].get<double>(), alpha_deg + 0.1);
+    EXPECT_LT(r["simulation"]["metrics"]["min_alpha_deg"].get<double>(), alpha_deg - 0.1);
+  }
+  // A scenario without a trimmed start, or a metric the scenario does not output, is refused.
+  const std::filesystem::path free = dir / "free.yaml";
+  std::ofstream(free) << "name: free\nvehicle:\n  model: " << kRoot << "/models/nt33a/nt33a-fc1.yaml\n"
+                      << "environment: {earth: flat, atmosphere: ussa1976}\n"
+                      << "initial: {latitude_deg: 0, longitude_deg: 0, altitude_msl_m: 1000, velocity_ned_m_s: [100, 0, 0],\n"
+                      << "  euler_deg: {roll: 0, pitch: 0, yaw: 0}, body_rate_deg_s: [0, 0, 0], body_rate_wrt: earth}\n"
+                      << "duration_s: 1.0\nintegrator: {method: rk4, step_s: 0.01}\noutput: {rate_hz: 10.0}\n";
+  ExpectRefused(StudyText(sweep) + "simulation:\n  scenario: " + free.string() + "\n  metrics: {alpha_deg: [max]}\n", "simulation.scenario",
+                "must start trimmed");
+  ExpectRefused(StudyText(sweep) + "simulation:\n  scenario: " + scenario("s.yaml", 0.0) + "\n  metrics: {beta_deg: [max]}\n",
+                "simulation.metrics.beta_deg", "not an output variable");
+  ExpectRefused(StudyText(sweep) + "simulation:\n  scenario: " + scenario("s.yaml", 0.0) + "\n  metrics: {alpha_deg: [median]}\n",
+                "simulation.metrics.alpha_deg", "unknown statistic");
+  std::filesystem::remove_all(dir);
+}
+
+// The multiloop disk margin of a 2x2 loop cannot exceed any loop-at-a-time margin: the
+// simultaneous perturbations include each single-channel one.
+TEST(StudySweep, TheMultiloopDiskMarginIsWithinEveryLoopAtATimeOne) {
+  const std::string one = "  design: grid\n  variables:\n    airspeed_m_s: {from: 100, to: 130, count: 2}\n";
+  std::string text = "model: models/nt33a/nt33a-fc1.yaml\nsweep:\n" + one +
+                     "trim: {solver: newton}\nanalyses:\n  per_loop: [disk_margins, multiloop_disk_margin]\n  loops:\n"
+                     "    - {name: lateral, axis: lateral, inputs: [aileron_rad, rudder_rad], outputs: [phi_rad, r_rad_s], channel_gains: [0.5, -1.0]}\n"
+                     "    - {name: bank, axis: lateral, inputs: [aileron_rad], outputs: [phi_rad], gain: 0.5}\n";
+  const std::vector<nlohmann::json> records = RunAll(LoadStudyText(text, "study.yaml", kRoot), RunOptions{});
+  ASSERT_EQ(records.size(), 2u);
+  for (const auto& r : records) {
+    ASSERT_EQ(r["status"], "analysed") << r["message"];
+    const nlohmann::json& mimo = r["analysis"]["loops"][0];
+    ASSERT_TRUE(mimo.contains("multiloop_disk_margin")) << mimo.dump();
+    const nlohmann::json& m = mimo["multiloop_disk_margin"];
+    ASSERT_EQ(m["status"], "converged") << m.dump();
+    EXPECT_EQ(m["at"], "input");
+    const double upper = m["alpha_upper"].get<double>(), lower = m["alpha_lower"].get<double>();
+    EXPECT_LE(lower, upper * (1 + 1e-9));
+    for (const auto& d : mimo["disk_margins"]) EXPECT_LE(upper, d["alpha"].get<double>() * (1 + 1e-9)) << d.dump();
+    const nlohmann::json& siso = r["analysis"]["loops"][1];
+    EXPECT_FALSE(siso.contains("multiloop_disk_margin"));
+    EXPECT_NE(siso["notes"].dump().find("two channels or more"), std::string::npos);
+  }
 }
 
 // The study's records do not depend on the number of threads or on the shard split.

@@ -11,6 +11,7 @@
 #include "galata/analyses/aircraft_modes.hpp"
 #include "galata/analyses/linearize.hpp"
 #include "galata/analyses/loops.hpp"
+#include "galata/analyses/multiloop_disk_margin.hpp"
 #include "galata/robustness/disk_margin.hpp"
 #include "galata/robustness/hinf_norm.hpp"
 #include "galata/robustness/margins.hpp"
@@ -47,6 +48,9 @@ struct PointAnalysisOptions {
   bool disk_margins = true;  // SISO, or loop at a time for a square MIMO loop
   bool sensitivity = true;   // M_S, M_T (square loops)
   bool hinf_norm = true;     // ||L||_inf
+  // Simultaneous disk perturbations in every channel of a square MIMO loop, at the plant inputs
+  // (L = G K with K diagonal, so L diag(f) = G diag(f) K); off by default: it costs most.
+  bool multiloop_disk_margin = false;
   double disk_skew = 0.0;
 };
 
@@ -57,6 +61,7 @@ struct LoopAnalysis {
   std::vector<robustness::DiskMarginResult> disk_margins;  // one (SISO) or one per channel
   std::optional<robustness::SensitivityReport> sensitivity;
   std::optional<robustness::HinfNormResult> hinf_norm;
+  std::optional<MultiloopDiskMarginResult> multiloop_disk_margin;
   std::vector<std::string> notes;  // an analysis asked for and not done, and why
 };
 

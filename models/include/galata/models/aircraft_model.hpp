@@ -107,6 +107,10 @@ struct AircraftModel {
   ControlLimits limits;
   FlightCondition flight_condition;
   double gravity_m_s2 = ussa1976::kStandardGravity_m_s2;
+  // How far the centre of mass lies aft of the point the derivatives are referred to, along
+  // body x (m); 0: at it. The aerodynamics is evaluated with the air velocity at the reference
+  // point, and its force and the thrust are moved to the centre of mass (ADR 0016).
+  double center_of_mass_aft_m = 0.0;
 
   // Throws std::invalid_argument when a value cannot be physical (non-positive geometry,
   // invalid mass properties, inverted limits).
@@ -142,7 +146,15 @@ AeroState<T> AircraftModel::Aerodynamics(const Vector3<T>& v_body, const Vector3
   using std::sqrt;
   const auto& d = aero;
   AeroState<T> s;
-  const AirDataAngles<T> angles = AirAngles(v_body);
+  // The reference point lies r = (d, 0, 0) ahead of the centre of mass: its velocity is
+  // v + w x r = (u, v + r d, w - q d).
+  const double d_cm = center_of_mass_aft_m;
+  Vector3<T> v_ref = v_body;
+  if (d_cm != 0.0) {
+    v_ref(1) = v_body(1) + w_body(2) * T(d_cm);
+    v_ref(2) = v_body(2) - w_body(1) * T(d_cm);
+  }
+  const AirDataAngles<T> angles = AirAngles(v_ref);
   s.airspeed_m_s = angles.airspeed_m_s;
   s.alpha_rad = angles.alpha_rad;
   s.beta_rad = angles.beta_rad;
@@ -199,6 +211,13 @@ AeroState<T> AircraftModel::Aerodynamics(const Vector3<T>& v_body, const Vector3
   s.force_body_N = Vector3<T>(-drag * ca + lift * sa + u.thrust_N * ct, qs * s.CY,
                               -drag * sa - lift * ca - u.thrust_N * st);
   s.moment_body_N_m = Vector3<T>(qs * b * s.Cl_body, qs * c * s.Cm, qs * b * s.Cn_body);
+  if (d_cm != 0.0) {  // moved to the centre of mass: M += r x F (thrust included); the
+    // coefficients become the aerodynamic ones about the centre of mass
+    s.moment_body_N_m(1) -= T(d_cm) * s.force_body_N(2);
+    s.moment_body_N_m(2) += T(d_cm) * s.force_body_N(1);
+    s.Cm = s.Cm + T(d_cm) / c * (s.CL * ca + s.CD * sa);
+    s.Cn_body = s.Cn_body + T(d_cm) / b * s.CY;
+  }
   return s;
 }
 

@@ -14,6 +14,8 @@ namespace galata::reporting::plot {
 using Data = std::vector<std::pair<std::string, std::string>>;
 // A number for an attribute: 12 significant digits, "inf", "-inf" or "nan".
 std::string DataNumber(double v);
+// Text made safe for SVG, XML and HTML, in content and in quoted attributes (& < > ").
+std::string Escape(const std::string& text);
 
 enum class Scale { kLinear, kLog10 };
 
@@ -80,6 +82,7 @@ struct Panel {
   bool equal_aspect = false;  // one data unit is as long on both axes (the ranges grow to fit)
   double height_px = 320.0;   // of the plotting area
   bool x_label = true;        // false: the x axis' label is left to a panel below (the ticks stay)
+  bool y_ticks = true;        // false: no y ticks or grid (a colour scale's strip)
   std::vector<Curve> curves;
   std::vector<Polygon> polygons;  // drawn first, under the curves
   std::vector<Circle> circles;

@@ -19,6 +19,7 @@
 
 #include "galata/analyses/flight_condition.hpp"
 #include "galata/models/aircraft_model.hpp"
+#include "galata/simulation/scenario.hpp"
 
 namespace galata::study {
 
@@ -28,9 +29,15 @@ const char* ToString(SweepDesign design);  // "grid", "latin_hypercube"
 // A swept variable; values are SI inside (the file's degrees are converted when it is read).
 // The flight condition, or a model parameter: the mass, a scale of the inertia tensor, or a scale
 // of one aerodynamic derivative (`derivative` names it).
-enum class SweepVariable { kAltitude, kAirspeed, kMach, kFlightPathAngle, kBankAngle, kMass, kInertiaScale, kDerivativeScale };
-// The file's key: altitude_m, airspeed_m_s, mach, flight_path_angle_deg, bank_deg, mass_kg,
-// inertia_scale, and scale_<derivative> (scale_Cm_alpha, ...).
+// kLoadFactor: a level coordinated turn at load factor n, i.e. at the turn rate g sqrt(n^2 - 1) / V
+// (the bank that gives it is the trim's outcome).
+// kCenterOfMass: the centre of mass aft of the derivatives' reference point, in fractions of the
+// mean aerodynamic chord (AircraftModel::center_of_mass_aft_m).
+enum class SweepVariable {
+  kAltitude, kAirspeed, kMach, kFlightPathAngle, kBankAngle, kLoadFactor, kMass, kInertiaScale, kCenterOfMass, kDerivativeScale
+};
+// The file's key: altitude_m, airspeed_m_s, mach, flight_path_angle_deg, bank_deg, load_factor,
+// mass_kg, inertia_scale, center_of_mass_aft_mac, and scale_<derivative> (scale_Cm_alpha, ...).
 const char* FileKey(SweepVariable variable);
 // The aerodynamic derivatives a study may scale, by name (CL_alpha, Cm_q, Cn_beta, ...).
 std::vector<std::string> ScalableDerivatives();
@@ -52,6 +59,21 @@ const char* ToString(TrimStart start);  // "cold", "continuation"
 // The ten trim variables of a trimmed point (TrimPoint::z), the start a neighbour warm-starts from.
 using TrimState = std::array<double, kNumTrimVariables>;
 
+// A simulation flown from each analysed point: the scenario's vehicle becomes the point's model
+// and its trimmed start the point's condition (started from the point's own trim); the record
+// keeps the statistics asked for, over the scenario's output samples.
+enum class MetricStatistic { kMax, kMin, kMaxAbs, kFinal };
+const char* ToString(MetricStatistic statistic);  // "max", "min", "max_abs", "final"
+struct SimulationMetric {
+  std::string variable;  // an output variable of the scenario
+  MetricStatistic statistic = MetricStatistic::kMax;
+};
+struct PointSimulation {
+  std::string scenario_path;  // resolved against the study file's folder
+  simulation::Scenario scenario;
+  std::vector<SimulationMetric> metrics;
+};
+
 struct Study {
   std::string path;        // the study file, as given
   std::string model_path;  // resolved against the study file's folder
@@ -63,6 +85,7 @@ struct Study {
   double trim_tolerance = 1e-9;
   TrimStart trim_start = TrimStart::kCold;
   PointAnalysisOptions analyses;
+  std::optional<PointSimulation> simulation;
 };
 
 // Strict, like every loader: unknown keys, wrong types, NaN/Inf, empty or inverted ranges, a
@@ -77,8 +100,10 @@ struct StudyPoint {
   std::string id;  // "p" and the index in ten digits: sorts as the index does
   double altitude_m = 0.0, airspeed_m_s = 0.0, mach = 0.0, flight_path_angle_rad = 0.0, bank_rad = 0.0;
   bool by_mach = false;  // the airspeed follows from Mach at this altitude
+  std::optional<double> load_factor;      // a level turn at this load factor...
+  std::optional<double> turn_rate_rad_s;  // ...turns at g sqrt(n^2 - 1) / V; the bank is the trim's
   // Model parameters of this point (the model's own where not swept).
-  std::optional<double> mass_kg, inertia_scale;
+  std::optional<double> mass_kg, inertia_scale, center_of_mass_aft_mac;
   std::vector<std::pair<std::string, double>> derivative_scales;
 };
 // The study's model with the point's parameters applied; throws std::invalid_argument when the
@@ -104,7 +129,7 @@ std::optional<TrimState> RecordedTrim(const nlohmann::json& record);
 long PointsPerLine(const Study& study);
 long LineOf(const Study& study, long index);
 
-// FNV-1a over the bytes of the study file and of the model file, in hex: what a folder's
+// FNV-1a over the bytes of the study file, the model file and the scenario file if any, in hex: what a folder's
 // manifest (study.json) records, so that --resume never completes one study's records with
 // another's.
 std::string Fingerprint(const Study& study);
