@@ -231,6 +231,23 @@ TEST_F(CliStudyReport, TheScreenshotIsADrawnPageAndThePageIsReproducible) {
   EXPECT_EQ(ReadText(again), ReadText(folder_ / "report.html"));
 }
 
+// The maps and the table depend on the records only, not on how they were split into files:
+// the same study run as three shards into one folder draws the same page below its summary.
+TEST_F(CliStudyReport, ShardedRecordsDrawTheSameMapsAndTable) {
+  const fs::path sharded = WorkDir() / "report-sharded";
+  fs::remove_all(sharded);
+  const std::string study = (WorkDir() / "report-study.yaml").string();
+  for (const char* shard : {"3/3", "1/3", "2/3"})
+    ASSERT_EQ(RunCommand(Galata() + " --omit-timing study run --study " + study + " --output " + sharded.string() + " --shard " + shard).code, 0);
+  ASSERT_EQ(RunCommand(Galata() + " study report " + sharded.string()).code, 0);
+  const std::string one = ReadText(folder_ / "report.html"), three = ReadText(sharded / "report.html");
+  const std::size_t a = one.find("<section class=\"map\""), b = three.find("<section class=\"map\"");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(one.substr(a), three.substr(b));
+  EXPECT_NE(three.find("<tr><th>record files</th><td>3</td></tr>"), std::string::npos);
+}
+
 TEST(CliStudyReportInput, RefusesAFolderWithoutRecords) {
   const fs::path empty = WorkDir() / "no-records";
   fs::remove_all(empty);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -29,30 +30,47 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct Entry {
   long index = 0;
   std::string id, status, message;
-  std::vector<double> condition;  // by the order of Keys; NaN where a record lacks the key
+  std::vector<double> condition;  // by the order of the survey's keys; NaN where a record lacks one
   double alpha_rad = kNaN, elevator_rad = kNaN, disk_alpha = kNaN;
   int worst_loop = -1;
   bool analysed() const { return status == "analysed"; }
 };
 
-struct Collected {
-  std::vector<std::string> keys, loops;
-  std::vector<Entry> entries;
-  long files = 0;
+// What the first pass over the records learns: the condition keys and their ranges (each key's
+// distinct values while there are few), the loops, the counts, and per point index whether it
+// was recorded and analysed (two bits a point: a point recorded twice must agree).
+struct Survey {
+  struct Key {
+    std::string name;
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+    std::set<double> distinct;  // up to the report's cells per axis, plus one
+  };
+  std::vector<Key> keys;
+  std::vector<std::string> loops, files;
+  long points = 0, analysed = 0;
+  std::map<std::string, long> by_status;
+  std::vector<bool> seen, seen_analysed;
 };
 
-int IndexIn(std::vector<std::string>& names, const std::string& name) {
-  auto it = std::find(names.begin(), names.end(), name);
-  if (it != names.end()) return static_cast<int>(it - names.begin());
-  names.push_back(name);
-  return static_cast<int>(names.size()) - 1;
+int KeyIndex(Survey& s, const std::string& name) {
+  for (std::size_t k = 0; k < s.keys.size(); ++k)
+    if (s.keys[k].name == name) return static_cast<int>(k);
+  s.keys.push_back({.name = name, .lo = std::numeric_limits<double>::infinity(), .hi = -std::numeric_limits<double>::infinity(), .distinct = {}});
+  return static_cast<int>(s.keys.size()) - 1;
+}
+
+int LoopIndex(Survey& s, const std::string& name) {
+  auto it = std::find(s.loops.begin(), s.loops.end(), name);
+  if (it != s.loops.end()) return static_cast<int>(it - s.loops.begin());
+  s.loops.push_back(name);
+  return static_cast<int>(s.loops.size()) - 1;
 }
 
 double NumberAt(const nlohmann::json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
 }
 
-Entry Read(const nlohmann::json& r, Collected& c, const std::string& file) {
+Entry Read(const nlohmann::json& r, Survey& s, const std::string& file) {
   Entry e;
   if (!r.contains("index") || !r["index"].is_number_unsigned() || !r.contains("status") || !r["status"].is_string())
     throw InputError(file, 0, r["point_id"].get<std::string>(), "is not a study record (no index or status)");
@@ -61,10 +79,11 @@ Entry Read(const nlohmann::json& r, Collected& c, const std::string& file) {
   e.status = r["status"].get<std::string>();
   if (r.contains("condition") && r["condition"].is_object())
     for (const auto& [key, value] : r["condition"].items()) {
-      const std::size_t k = static_cast<std::size_t>(IndexIn(c.keys, key));
+      const std::size_t k = static_cast<std::size_t>(KeyIndex(s, key));
       if (e.condition.size() <= k) e.condition.resize(k + 1, kNaN);
       if (value.is_number()) e.condition[k] = value.get<double>();
     }
+  e.condition.resize(s.keys.size(), kNaN);
   if (!e.analysed()) {
     e.message = r.value("message", "");
     return e;
@@ -75,7 +94,7 @@ Entry Read(const nlohmann::json& r, Collected& c, const std::string& file) {
     e.elevator_rad = r["trim_z"][6].get<double>();
   if (a.contains("loops") && a["loops"].is_array())
     for (const nlohmann::json& loop : a["loops"]) {
-      const int l = IndexIn(c.loops, loop.value("name", ""));
+      const int l = LoopIndex(s, loop.value("name", ""));
       if (!loop.contains("disk_margins") || !loop["disk_margins"].is_array()) continue;
       for (const nlohmann::json& d : loop["disk_margins"]) {
         const double alpha = NumberAt(d, "alpha");
@@ -88,26 +107,53 @@ Entry Read(const nlohmann::json& r, Collected& c, const std::string& file) {
   return e;
 }
 
-Collected Collect(const std::string& folder) {
-  Collected c;
-  const std::vector<std::string> files = RecordFilesIn(folder);
+// Every record of the folder, once per point, in file order; a point recorded twice is visited
+// once (the survey knows it), and refused if its two records disagree on being analysed.
+void VisitRecords(const std::vector<std::string>& files, Survey& s, const std::function<void(const Entry&)>& visit) {
+  std::vector<bool> used;
   for (const std::string& f : files)
-    ScanRecordFile(f, false, [&](const nlohmann::json& r, std::uint64_t, std::size_t) { c.entries.push_back(Read(r, c, f)); });
-  c.files = static_cast<long>(files.size());
-  if (c.entries.empty()) throw InputError(folder, 0, "", "holds no study record (records*.jsonl)");
-  std::stable_sort(c.entries.begin(), c.entries.end(), [](const Entry& a, const Entry& b) { return a.index < b.index; });
-  std::vector<Entry> unique;
-  for (Entry& e : c.entries) {
-    if (!unique.empty() && unique.back().index == e.index) {
-      if (unique.back().status != e.status || unique.back().id != e.id)
-        throw InputError(folder, 0, e.id, "is recorded twice with different results (two studies mixed?)");
-      continue;
-    }
-    unique.push_back(std::move(e));
-  }
-  c.entries = std::move(unique);
-  for (Entry& e : c.entries) e.condition.resize(c.keys.size(), kNaN);
-  return c;
+    ScanRecordFile(f, false, [&](const nlohmann::json& r, std::uint64_t, std::size_t) {
+      const Entry e = Read(r, s, f);
+      const auto i = static_cast<std::size_t>(e.index);
+      if (used.size() <= i) used.resize(i + 1, false);
+      if (used[i]) return;
+      used[i] = true;
+      visit(e);
+    });
+}
+
+Survey SurveyOf(const std::string& folder, int max_cells) {
+  Survey s;
+  s.files = RecordFilesIn(folder);
+  for (const std::string& f : s.files)
+    ScanRecordFile(f, false, [&](const nlohmann::json& r, std::uint64_t, std::size_t) {
+      const Entry e = Read(r, s, f);
+      const auto i = static_cast<std::size_t>(e.index);
+      if (s.seen.size() <= i) {
+        s.seen.resize(i + 1, false);
+        s.seen_analysed.resize(i + 1, false);
+      }
+      if (s.seen[i]) {
+        if (s.seen_analysed[i] != e.analysed())
+          throw InputError(f, 0, e.id, "is recorded twice with different results (two studies mixed?)");
+        return;
+      }
+      s.seen[i] = true;
+      s.seen_analysed[i] = e.analysed();
+      ++s.points;
+      if (e.analysed()) ++s.analysed;
+      else ++s.by_status[e.status];
+      for (std::size_t k = 0; k < e.condition.size(); ++k) {
+        const double v = e.condition[k];
+        if (!std::isfinite(v)) continue;
+        Survey::Key& key = s.keys[k];
+        key.lo = std::min(key.lo, v);
+        key.hi = std::max(key.hi, v);
+        if (static_cast<int>(key.distinct.size()) <= max_cells) key.distinct.insert(v);
+      }
+    });
+  if (s.points == 0) throw InputError(folder, 0, "", "holds no study record (records*.jsonl)");
+  return s;
 }
 
 // How a condition key is shown: angles in degrees, the rest as recorded (SI).
@@ -131,31 +177,24 @@ Display DisplayOf(const std::string& key) {
 
 // The keys that vary over the records, without those that follow from another (the airspeed
 // from Mach, the bank from the load factor); then the two mapped: speed across, altitude up.
-std::vector<int> VaryingKeys(const Collected& c) {
+std::vector<int> VaryingKeys(const Survey& c) {
   std::vector<int> varying;
-  for (std::size_t k = 0; k < c.keys.size(); ++k) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Entry& e : c.entries)
-      if (std::isfinite(e.condition[k])) {
-        lo = std::min(lo, e.condition[k]);
-        hi = std::max(hi, e.condition[k]);
-      }
-    if (lo < hi) varying.push_back(static_cast<int>(k));
-  }
+  for (std::size_t k = 0; k < c.keys.size(); ++k)
+    if (c.keys[k].lo < c.keys[k].hi) varying.push_back(static_cast<int>(k));
   auto has = [&](const char* key) {
-    return std::any_of(varying.begin(), varying.end(), [&](int k) { return c.keys[static_cast<std::size_t>(k)] == key; });
+    return std::any_of(varying.begin(), varying.end(), [&](int k) { return c.keys[static_cast<std::size_t>(k)].name == key; });
   };
   const bool mach = has("mach"), load = has("load_factor");
   std::erase_if(varying, [&](int k) {
-    const std::string& key = c.keys[static_cast<std::size_t>(k)];
+    const std::string& key = c.keys[static_cast<std::size_t>(k)].name;
     return (mach && key == "airspeed_m_s") || (load && (key == "bank_rad" || key == "turn_rate_rad_s"));
   });
   auto rank = [&](int k) {
-    const std::string& key = c.keys[static_cast<std::size_t>(k)];
+    const std::string& key = c.keys[static_cast<std::size_t>(k)].name;
     return key == "mach" ? 0 : key == "airspeed_m_s" ? 1 : key == "altitude_m" ? 3 : 2;
   };
   std::stable_sort(varying.begin(), varying.end(), [&](int a, int b) { return rank(a) < rank(b); });
-  if (varying.size() > 2 && c.keys[static_cast<std::size_t>(varying.back())] == "altitude_m")
+  if (varying.size() > 2 && c.keys[static_cast<std::size_t>(varying.back())].name == "altitude_m")
     std::rotate(varying.begin() + 1, varying.end() - 1, varying.end());  // altitude is the map's y
   return varying;
 }
@@ -185,22 +224,21 @@ struct Cells {
   }
 };
 
-Cells CellsOf(const Collected& c, int key, double scale, int max_cells) {
+Cells CellsOf(const Survey& c, int key, double scale, int max_cells) {
   Cells cells;
   if (key < 0) {
     cells.values = {0.0};
     return cells;
   }
-  std::set<double> distinct;
-  for (const Entry& e : c.entries)
-    if (std::isfinite(e.condition[static_cast<std::size_t>(key)])) distinct.insert(e.condition[static_cast<std::size_t>(key)] * scale);
-  if (static_cast<int>(distinct.size()) <= max_cells) {
-    cells.values.assign(distinct.begin(), distinct.end());
+  const Survey::Key& k = c.keys[static_cast<std::size_t>(key)];
+  if (static_cast<int>(k.distinct.size()) <= max_cells) {
+    for (double v : k.distinct) cells.values.push_back(v * scale);
+    std::sort(cells.values.begin(), cells.values.end());  // a negative scale would reverse them
     cells.count = static_cast<int>(cells.values.size());
   } else {
     cells.by_value = false;
-    cells.lo = *distinct.begin();
-    cells.hi = *distinct.rbegin();
+    cells.lo = std::min(k.lo * scale, k.hi * scale);
+    cells.hi = std::max(k.lo * scale, k.hi * scale);
     cells.count = max_cells;
   }
   return cells;
@@ -210,6 +248,7 @@ struct Cell {
   long points = 0, failed = 0;
   double value = kNaN;
   int category = -1;
+  long index = -1;  // the point shown: ties go to the smaller index, whatever the file order
 };
 
 // The viridis colour map's ends and three inner stops, interpolated in sRGB.
@@ -249,28 +288,33 @@ struct Layout {
   std::vector<std::string> collapsed;  // varying keys not mapped: a cell shows the worst over them
 };
 
-std::string RenderMap(const Collected& c, const Layout& l, const MapSpec& spec) {
-  std::vector<Cell> cells(static_cast<std::size_t>(l.x.count) * static_cast<std::size_t>(l.y.count));
-  for (const Entry& e : c.entries) {
+// One map's cells, filled point by point in the second pass.
+struct MapCells {
+  const MapSpec* spec = nullptr;
+  std::vector<Cell> cells;
+  void Add(const Layout& l, const Entry& e) {
     const double xv = l.x_key < 0 ? 0.0 : e.condition[static_cast<std::size_t>(l.x_key)] * l.x_display.scale;
     const double yv = l.y_key < 0 ? 0.0 : e.condition[static_cast<std::size_t>(l.y_key)] * l.y_display.scale;
-    if (!std::isfinite(xv) || !std::isfinite(yv)) continue;
+    if (!std::isfinite(xv) || !std::isfinite(yv)) return;
     Cell& cell = cells[static_cast<std::size_t>(l.y.Of(yv)) * static_cast<std::size_t>(l.x.count) + static_cast<std::size_t>(l.x.Of(xv))];
     ++cell.points;
     if (!e.analysed()) {
       ++cell.failed;
-      continue;
+      return;
     }
-    const double v = spec.value(e);
-    if (!std::isfinite(v)) continue;
-    const bool better = std::isnan(cell.value) || (spec.aggregate == Aggregate::kMin && v < cell.value) ||
-                        (spec.aggregate == Aggregate::kMax && v > cell.value) ||
-                        (spec.aggregate == Aggregate::kLargestMagnitude && std::abs(v) > std::abs(cell.value));
-    if (better) {
+    const double v = spec->value(e);
+    if (!std::isfinite(v)) return;
+    const double key = spec->aggregate == Aggregate::kMin ? -v : spec->aggregate == Aggregate::kMax ? v : std::abs(v);
+    const double held = spec->aggregate == Aggregate::kMin ? -cell.value : spec->aggregate == Aggregate::kMax ? cell.value : std::abs(cell.value);
+    if (std::isnan(cell.value) || key > held || (key == held && e.index < cell.index)) {
       cell.value = v;
       cell.category = e.worst_loop;
+      cell.index = e.index;
     }
   }
+};
+
+std::string RenderMap(const Survey& c, const Layout& l, const MapSpec& spec, const std::vector<Cell>& cells) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Cell& cell : cells)
     if (std::isfinite(cell.value)) {
@@ -367,11 +411,11 @@ std::string RenderMap(const Collected& c, const Layout& l, const MapSpec& spec) 
   return "<section class=\"map\" id=\"" + spec.id + "\">\n" + svg + legend + "</section>\n";
 }
 
-std::string ConditionText(const Collected& c, const Entry& e) {
+std::string ConditionText(const Survey& c, const Entry& e) {
   std::ostringstream o;
   for (std::size_t k = 0; k < c.keys.size(); ++k) {
     if (!std::isfinite(e.condition[k])) continue;
-    const Display d = DisplayOf(c.keys[k]);
+    const Display d = DisplayOf(c.keys[k].name);
     o << (o.tellp() > 0 ? ", " : "") << d.label << " " << plot::DataNumber(e.condition[k] * d.scale);
   }
   return o.str();
@@ -381,27 +425,23 @@ std::string ConditionText(const Collected& c, const Entry& e) {
 
 ReportSummary WriteStudyReport(const std::string& folder, const std::string& html_path, const ReportOptions& options) {
   if (options.max_cells_per_axis < 2 || options.max_failure_rows < 0) throw std::invalid_argument("ReportOptions: out of range");
-  const Collected c = Collect(folder);
+  Survey c = SurveyOf(folder, options.max_cells_per_axis);
   ReportSummary summary;
-  summary.points = static_cast<long>(c.entries.size());
-  std::map<std::string, long> by_status;
-  for (const Entry& e : c.entries) {
-    if (e.analysed()) ++summary.analysed;
-    else ++by_status[e.status];
-  }
+  summary.points = c.points;
+  summary.analysed = c.analysed;
   summary.failed = summary.points - summary.analysed;
 
   Layout l;
   const std::vector<int> varying = VaryingKeys(c);
   if (!varying.empty()) l.x_key = varying[0];
   if (varying.size() > 1) l.y_key = varying[1];
-  for (std::size_t k = 2; k < varying.size(); ++k) l.collapsed.push_back(c.keys[static_cast<std::size_t>(varying[k])]);
-  if (l.x_key >= 0) l.x_display = DisplayOf(c.keys[static_cast<std::size_t>(l.x_key)]);
-  if (l.y_key >= 0) l.y_display = DisplayOf(c.keys[static_cast<std::size_t>(l.y_key)]);
+  for (std::size_t k = 2; k < varying.size(); ++k) l.collapsed.push_back(c.keys[static_cast<std::size_t>(varying[k])].name);
+  if (l.x_key >= 0) l.x_display = DisplayOf(c.keys[static_cast<std::size_t>(l.x_key)].name);
+  if (l.y_key >= 0) l.y_display = DisplayOf(c.keys[static_cast<std::size_t>(l.y_key)].name);
   l.x = CellsOf(c, l.x_key, l.x_display.scale, options.max_cells_per_axis);
   l.y = CellsOf(c, l.y_key, l.y_display.scale, options.max_cells_per_axis);
   for (int k : {l.x_key, l.y_key})
-    if (k >= 0) summary.axes.push_back(c.keys[static_cast<std::size_t>(k)]);
+    if (k >= 0) summary.axes.push_back(c.keys[static_cast<std::size_t>(k)].name);
 
   constexpr double kDeg = 180.0 / std::numbers::pi;
   std::vector<MapSpec> maps;
@@ -423,6 +463,24 @@ ReportSummary WriteStudyReport(const std::string& folder, const std::string& htm
   maps.push_back(spec("map-trim-elevator", "Trim elevator", "elevator (deg)", [](const Entry& e) { return e.elevator_rad * kDeg; },
                       Aggregate::kLargestMagnitude, false, kNoClip));
 
+  // The second pass: every map's cells, and the first failures by index, point by point.
+  std::vector<MapCells> cells;
+  for (const MapSpec& m : maps)
+    cells.push_back({.spec = &m, .cells = std::vector<Cell>(static_cast<std::size_t>(l.x.count) * static_cast<std::size_t>(l.y.count))});
+  struct FailureRow {
+    std::string id, condition, status, message;
+  };
+  std::map<long, FailureRow> failures;
+  VisitRecords(c.files, c, [&](const Entry& e) {
+    for (MapCells& m : cells) m.Add(l, e);
+    if (e.analysed() || options.max_failure_rows == 0) return;
+    if (static_cast<long>(failures.size()) == options.max_failure_rows) {
+      if (e.index > failures.rbegin()->first) return;
+      failures.erase(std::prev(failures.end()));
+    }
+    failures[e.index] = {e.id, ConditionText(c, e), e.status, e.message};
+  });
+
   std::string title = options.title.empty() ? std::filesystem::path(folder).lexically_normal().filename().string() : options.title;
   if (title.empty()) title = folder;
   std::ostringstream html;
@@ -441,24 +499,20 @@ ReportSummary WriteStudyReport(const std::string& folder, const std::string& htm
   }
   html << "<tr><th>points recorded</th><td class=\"points\">" << summary.points << "</td></tr>\n<tr><th>analysed</th><td class=\"analysed\">"
        << summary.analysed << "</td></tr>\n";
-  for (const auto& [status, n] : by_status) html << "<tr><th>" << Escape(status) << "</th><td class=\"failed\">" << n << "</td></tr>\n";
-  html << "<tr><th>record files</th><td>" << c.files << "</td></tr>\n</table>\n";
-  for (const MapSpec& m : maps) {
-    html << RenderMap(c, l, m);
-    summary.maps.push_back(m.id);
+  for (const auto& [status, n] : c.by_status) html << "<tr><th>" << Escape(status) << "</th><td class=\"failed\">" << n << "</td></tr>\n";
+  html << "<tr><th>record files</th><td>" << c.files.size() << "</td></tr>\n</table>\n";
+  for (const MapCells& m : cells) {
+    html << RenderMap(c, l, *m.spec, m.cells);
+    summary.maps.push_back(m.spec->id);
   }
   html << "<section id=\"failures\">\n<h2>Points not analysed (" << summary.failed << ")</h2>\n";
   if (summary.failed == 0) {
     html << "<p>Every recorded point was analysed.</p>\n";
   } else {
     html << "<table class=\"failures\">\n<tr><th>point</th><th>condition</th><th>status</th><th>reason</th></tr>\n";
-    long rows = 0;
-    for (const Entry& e : c.entries) {
-      if (e.analysed()) continue;
-      if (rows++ == options.max_failure_rows) break;
-      html << "<tr class=\"failure\" data-point-id=\"" << Escape(e.id) << "\"><td>" << Escape(e.id) << "</td><td>" << Escape(ConditionText(c, e))
-           << "</td><td>" << Escape(e.status) << "</td><td>" << Escape(e.message) << "</td></tr>\n";
-    }
+    for (const auto& [index, row] : failures)
+      html << "<tr class=\"failure\" data-point-id=\"" << Escape(row.id) << "\"><td>" << Escape(row.id) << "</td><td>" << Escape(row.condition)
+           << "</td><td>" << Escape(row.status) << "</td><td>" << Escape(row.message) << "</td></tr>\n";
     html << "</table>\n";
     if (summary.failed > options.max_failure_rows)
       html << "<p class=\"more\">The table lists the first " << options.max_failure_rows << " by point_id; " << summary.failed - options.max_failure_rows
