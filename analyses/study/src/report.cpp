@@ -395,10 +395,11 @@ std::string RenderMap(const Survey& c, const Layout& l, const MapSpec& spec, con
     }
     f.panels.push_back(std::move(bar));
     f.caption.push_back("colour: " + spec.quantity + " from " + Short(lo) + " (dark) to " + Short(hi) + " (yellow)" +
-                        (clipped > 0 ? "; " + std::to_string(clipped) + " cells above " + Short(spec.clip_high) + " drawn at it" : ""));
+                        (clipped > 0 ? "; " + std::to_string(clipped) + (clipped == 1 ? " cell" : " cells") + " above " + Short(spec.clip_high) + " drawn at it" : ""));
   }
-  f.caption.push_back("grey: no analysed point; x: " + std::to_string(failed_cells) + " cells hold points not analysed (see the table)" +
-                      (empty_cells > 0 ? "; " + std::to_string(empty_cells) + " cells hold no point" : ""));
+  auto cells_hold = [](long n) { return std::to_string(n) + (n == 1 ? " cell holds" : " cells hold"); };
+  f.caption.push_back("grey: no analysed point; x: " + cells_hold(failed_cells) + " points not analysed (see the table)" +
+                      (empty_cells > 0 ? "; " + cells_hold(empty_cells) + " no point" : ""));
   if (!l.collapsed.empty()) {
     std::string others;
     for (const std::string& k : l.collapsed) others += (others.empty() ? "" : ", ") + k;
