@@ -64,6 +64,15 @@ std::vector<std::string> RecordFilesIn(const std::string& folder) {
 
 std::string RecordLine(const nlohmann::json& record) { return record.dump() + "\n"; }
 
+std::optional<double> LeastDiskMarginAlpha(const nlohmann::json& loop) {
+  std::optional<double> least;
+  if (!loop.is_object() || !loop.contains("disk_margins") || !loop["disk_margins"].is_array()) return least;
+  for (const nlohmann::json& d : loop["disk_margins"])
+    if (d.is_object() && d.contains("alpha") && d["alpha"].is_number() && (!least || d["alpha"].get<double>() < *least))
+      least = d["alpha"].get<double>();
+  return least;
+}
+
 // The summary's columns beyond the fixed ones, from the records: the loops, the swept
 // condition keys other than the four always written (mach, mass_kg, center_of_mass_aft_mac,
 // load_factor, scale_<derivative>), and the simulation's metrics. A study's records share them;
@@ -111,21 +120,9 @@ std::string SummaryRow(const nlohmann::json& r, const SummaryColumns& columns) {
     const nlohmann::json* loop = l && l->is_array() && k < l->size() ? &(*l)[k] : nullptr;
     row.push_back(loop ? Cell(At(*loop, {"margins", "gain_margin"})) : "");
     row.push_back(loop ? Cell(At(*loop, {"margins", "phase_margin_deg"})) : "");
-    std::string least;
-    if (loop && loop->contains("disk_margins") && (*loop)["disk_margins"].is_array()) {
-      double a = 0.0;
-      bool any = false;
-      for (const nlohmann::json& d : (*loop)["disk_margins"])
-        if (d.contains("alpha") && d["alpha"].is_number() && (!any || d["alpha"].get<double>() < a)) {
-          a = d["alpha"].get<double>();
-          any = true;
-        }
-      if (any) {
-        const nlohmann::json value = a;
-        least = Cell(&value);
-      }
-    }
-    row.push_back(least);
+    const std::optional<double> least = loop ? LeastDiskMarginAlpha(*loop) : std::nullopt;
+    const nlohmann::json value = least ? nlohmann::json(*least) : nlohmann::json();
+    row.push_back(Cell(&value));
   }
   if (!columns.metrics.empty()) {
     const nlohmann::json* status = At(r, {"simulation", "status"});

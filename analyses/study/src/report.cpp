@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -95,13 +97,10 @@ Entry Read(const nlohmann::json& r, Survey& s, const std::string& file) {
   if (a.contains("loops") && a["loops"].is_array())
     for (const nlohmann::json& loop : a["loops"]) {
       const int l = LoopIndex(s, loop.value("name", ""));
-      if (!loop.contains("disk_margins") || !loop["disk_margins"].is_array()) continue;
-      for (const nlohmann::json& d : loop["disk_margins"]) {
-        const double alpha = NumberAt(d, "alpha");
-        if (std::isfinite(alpha) && !(alpha >= e.disk_alpha)) {
-          e.disk_alpha = alpha;
-          e.worst_loop = l;
-        }
+      const std::optional<double> alpha = LeastDiskMarginAlpha(loop);
+      if (alpha && std::isfinite(*alpha) && !(*alpha >= e.disk_alpha)) {
+        e.disk_alpha = *alpha;
+        e.worst_loop = l;
       }
     }
   return e;

@@ -57,8 +57,6 @@ std::uint64_t Permute(std::uint64_t i, std::uint64_t n, std::uint64_t seed, std:
 
 double Unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }  // [0, 1)
 
-void Assign(StudyPoint& p, SweepVariable v, double value);
-
 // Every derivative a study may scale, by its name in the model file.
 struct NamedDerivative {
   const char* name;
@@ -83,47 +81,29 @@ constexpr NamedDerivative kDerivatives[] = {
 
 void Assign(StudyPoint& p, const SweepAxis& axis, double value) {
   switch (axis.variable) {
-    case SweepVariable::kMass:
-      p.mass_kg = value;
-      return;
-    case SweepVariable::kInertiaScale:
-      p.inertia_scale = value;
-      return;
-    case SweepVariable::kCenterOfMass:
-      p.center_of_mass_aft_mac = value;
-      return;
-    case SweepVariable::kLoadFactor:
-      p.load_factor = value;
-      return;
-    case SweepVariable::kDerivativeScale:
-      p.derivative_scales.emplace_back(axis.derivative, value);
-      return;
-    default:
-      Assign(p, axis.variable, value);
-  }
-}
-
-void Assign(StudyPoint& p, SweepVariable v, double value) {
-  switch (v) {
-    case SweepVariable::kAltitude:
-      p.altitude_m = value;
-      break;
-    case SweepVariable::kAirspeed:
-      p.airspeed_m_s = value;
-      break;
+    case SweepVariable::kAltitude: p.altitude_m = value; return;
+    case SweepVariable::kAirspeed: p.airspeed_m_s = value; return;
     case SweepVariable::kMach:
       p.mach = value;
       p.by_mach = true;
-      break;
-    case SweepVariable::kFlightPathAngle:
-      p.flight_path_angle_rad = value;
-      break;
-    case SweepVariable::kBankAngle:
-      p.bank_rad = value;
-      break;
-    default:
-      break;  // the model parameters: Assign(point, axis, value)
+      return;
+    case SweepVariable::kFlightPathAngle: p.flight_path_angle_rad = value; return;
+    case SweepVariable::kBankAngle: p.bank_rad = value; return;
+    case SweepVariable::kLoadFactor: p.load_factor = value; return;
+    case SweepVariable::kMass: p.mass_kg = value; return;
+    case SweepVariable::kInertiaScale: p.inertia_scale = value; return;
+    case SweepVariable::kCenterOfMass: p.center_of_mass_aft_mac = value; return;
+    case SweepVariable::kDerivativeScale: p.derivative_scales.emplace_back(axis.derivative, value); return;
   }
+}
+
+// The problem with its free trim variables starting at z (clamped into their bounds).
+TrimProblem StartedFrom(TrimProblem problem, const TrimState& z) {
+  for (int i = 0; i < kNumTrimVariables; ++i) {
+    TrimVariableSpec& v = problem.variables[static_cast<std::size_t>(i)];
+    if (v.free) v.value = std::clamp(z[static_cast<std::size_t>(i)], v.lower, v.upper);
+  }
+  return problem;
 }
 
 bool Sweeps(const Study& s, SweepVariable v) {
@@ -308,12 +288,7 @@ nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool i
     FlightConditionAnalysis r;
     std::string started = "cold";
     if (warm_start != nullptr) {
-      TrimProblem warm = problem;
-      for (int i = 0; i < kNumTrimVariables; ++i) {
-        TrimVariableSpec& v = warm.variables[static_cast<std::size_t>(i)];
-        if (v.free) v.value = std::clamp((*warm_start)[static_cast<std::size_t>(i)], v.lower, v.upper);
-      }
-      r = AnalyseFlightCondition(model, warm, study.analyses);
+      r = AnalyseFlightCondition(model, StartedFrom(problem, *warm_start), study.analyses);
       started = "continuation";
       if (r.status == PointStatus::kNotTrimmed) {  // the neighbour's trim led nowhere: the default start
         r = AnalyseFlightCondition(model, problem, study.analyses);
@@ -334,12 +309,8 @@ nlohmann::json EvaluatePoint(const Study& study, const StudyPoint& point, bool i
     record["message"] = r.message;
     record["analysis"] = std::move(analysis);
     if (study.simulation && r.ok()) {
-      TrimProblem trimmed = problem;  // the point's own trim starts the scenario's
-      for (int i = 0; i < kNumTrimVariables; ++i) {
-        TrimVariableSpec& v = trimmed.variables[static_cast<std::size_t>(i)];
-        if (v.free) v.value = r.trim.point->z[static_cast<std::size_t>(i)];
-      }
-      record["simulation"] = SimulatePoint(*study.simulation, model, study.model_path, trimmed, include_timing);
+      // The point's own trim starts the scenario's.
+      record["simulation"] = SimulatePoint(*study.simulation, model, study.model_path, StartedFrom(problem, r.trim.point->z), include_timing);
     }
   } catch (const std::invalid_argument& e) {  // the point is not a valid flight condition or loop
     record["status"] = "refused";

@@ -242,13 +242,10 @@ PointSimulation ReadSimulation(yaml::MapReader sim, const std::string& base_dir)
     std::set<std::string> seen;
     for (const std::string& stat : metrics.StringList(v)) {
       if (!seen.insert(stat).second) metrics.Fail(v, "lists " + stat + " twice");
-      SimulationMetric m{.variable = v, .statistic = MetricStatistic::kMax};
-      if (stat == "max") m.statistic = MetricStatistic::kMax;
-      else if (stat == "min") m.statistic = MetricStatistic::kMin;
-      else if (stat == "max_abs") m.statistic = MetricStatistic::kMaxAbs;
-      else if (stat == "final") m.statistic = MetricStatistic::kFinal;
-      else metrics.Fail(v, "unknown statistic " + stat + "; choose among max, min, max_abs, final");
-      p.metrics.push_back(m);
+      const MetricStatistic all[] = {MetricStatistic::kMax, MetricStatistic::kMin, MetricStatistic::kMaxAbs, MetricStatistic::kFinal};
+      const auto* it = std::find_if(std::begin(all), std::end(all), [&](MetricStatistic m) { return stat == ToString(m); });
+      if (it == std::end(all)) metrics.Fail(v, "unknown statistic " + stat + "; choose among max, min, max_abs, final");
+      p.metrics.push_back({.variable = v, .statistic = *it});
     }
     if (seen.empty()) metrics.Fail(v, "lists no statistic");
   }

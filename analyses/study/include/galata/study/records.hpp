@@ -5,6 +5,7 @@
 // line. Any other unreadable line is refused with its file and line.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ RecordScan ScanRecordFile(const std::string& path, bool repair, const RecordVisi
 // (id, file, offset) per record, not the records. Throws InputError for a point recorded twice
 // with different contents.
 long WriteSorted(const std::vector<std::string>& files, const std::string& records_out, const std::string& summary_out);
+
+// The smallest disk margin alpha of one of a record's loops (over its channels), if it has one.
+std::optional<double> LeastDiskMarginAlpha(const nlohmann::json& loop);
 
 // One line per record, compact, '\n'-terminated.
 std::string RecordLine(const nlohmann::json& record);
